@@ -1,0 +1,121 @@
+// The parsed case: everything a _Def.xml says, validated, in SI units.
+// Produced by read_case(); particles are produced from it by generate_particles().
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace fsph {
+
+// A value that may be given or left to the solver ("auto").
+struct AutoValue {
+  double value = 0;
+  bool automatic = true;
+};
+
+struct Constants {
+  int lattice_bound = 1, lattice_fluid = 1;  // 1 cubic, 2 body-centred
+  Vec3d gravity{0, 0, -9.81};
+  double rhop0 = 1000;
+  int rhopgradient = 1;  // 1 uniform, 2 hydrostatic per column, 3 hydrostatic from max height
+  AutoValue hswl, speedsystem, speedsound;
+  double gamma = 7;
+  double coefsound = 10;
+  double coefh = 1.0;
+  double hdp = 0;  // > 0: h = hdp * dp (overrides coefh)
+  double cflnumber = 0.2;
+  AutoValue h, b, massbound, massfluid;
+};
+
+// One movement of a motion chain (casedef/motion/objreal).
+struct MotionSegment {
+  enum class Kind { wait, mvrect, mvrectace } kind = Kind::wait;
+  int id = 0, next = -1;  // next: id of the following segment, -1 none
+  double duration = 0;    // < 0: forever
+  Vec3d vel{0, 0, 0};     // mvrect velocity, or mvrectace initial velocity
+  Vec3d ace{0, 0, 0};     // mvrectace acceleration
+  bool velprev = false;   // mvrectace: start from the previous segment's final velocity
+};
+struct MotionObject {
+  int ref_mk = 0;       // boundary mk it moves
+  int begin_mov = 0;    // id of the first segment
+  double start = 0;     // motion starts at this time
+  double finish = -1;   // and stops at this time (< 0: never)
+  std::vector<MotionSegment> segments;
+};
+
+struct InitialVelocity {
+  int mkfluid = 0;
+  Vec3d vel{0, 0, 0};
+};
+
+// simulationdomain posmin/posmax per axis: "default", "default + X", "default + X%", or a number.
+// value: metres (absolute, default_offset, signed: "default - 0.1" is -0.1) or percent of the
+// particle extent on that axis (default_percent: "default + 50%" is 50).
+struct DomainBound {
+  enum class Mode { absolute, default_offset, default_percent } mode = Mode::default_offset;
+  double value = 0;
+};
+
+struct Parameters {
+  int step_algorithm = 1;  // 1 Verlet, 2 Symplectic
+  int verlet_steps = 40;
+  int kernel = 2;            // 1 cubic spline, 2 Wendland
+  int visco_treatment = 1;   // 1 artificial, 2 laminar+SPS, 3 laminar
+  double visco = 0.1;        // alpha (artificial) or kinematic viscosity (laminar)
+  double visco_bound_factor = 1;
+  int density_dt = 0;        // 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full
+  double density_dt_value = 0.1;
+  double coef_dt_min = 0.05;
+  double dt_ini = 0, dt_min = 0, dt_fixed = 0;  // 0: automatic / off
+  double time_max = 1, time_out = 0.01;
+  double parts_out_max = 1;  // fraction of fluid particles that may be excluded
+  double rhop_out_min = 700, rhop_out_max = 1300;
+  DomainBound posmin[3], posmax[3];
+  bool periodic[3] = {false, false, false};
+  double periodic_inc[3][3] = {};  // [axis][shifted component]; usually 0
+  int shifting = 0;
+  double shift_coef = -2, shift_tfs = 0;
+  std::string engine = "auto";  // cpu | gpu | auto
+  double visc_dt_coef = 0.125;  // C_visc of the viscous time step
+  // Every <parameter> as written (key -> value, line), for extensions and for run.json.
+  std::map<std::string, std::pair<std::string, int>> raw;
+};
+
+// One drawing command as read, executed by generate_particles() in order.
+struct DrawCommand {
+  enum class Op {
+    setmkfluid, setmkbound, setmkvoid, setdrawmode, drawbox, drawcylinder, drawsphere, fillbox,
+    move, rotate, scale, matrixreset
+  } op;
+  int line = 0;
+  int mk = 0;
+  std::string mode;                  // setdrawmode: full | solid | face; fillbox modefill
+  std::vector<std::string> boxfill;  // drawbox faces: solid, all, bottom, top, left, right, front, back
+  std::vector<Vec3d> points;         // drawbox: point (+ endpoint), cylinder: 2 points, sphere: 1
+  Vec3d size{0, 0, 0};               // drawbox/fillbox size; scale factors
+  double radius = 0;
+  Vec3d seed{0, 0, 0};               // fillbox x y z
+  double angle = 0;                  // rotate: degrees about the axis in 'vec' (right-hand rule)
+  Vec3d vec{0, 0, 0};                // move offset, rotate axis
+};
+
+struct CaseDef {
+  std::string file;  // path as given
+  std::string name;  // case name (file name without _Def.xml)
+  Constants constants;
+  int mk_boundcount = 240, mk_fluidcount = 10;
+  double dp = 0;
+  Vec3d pointref{0, 0, 0}, pointmin{0, 0, 0}, pointmax{0, 0, 0};  // pointref absent: = pointmin (GenCase)
+  bool two_d = false;  // pointmin.y == pointmax.y: particles lie in the x-z plane
+  std::vector<DrawCommand> commands;
+  std::vector<MotionObject> motions;
+  std::vector<InitialVelocity> initials;
+  Parameters params;
+  std::vector<std::string> warnings;  // unknown keys etc., printed at start
+};
+
+}  // namespace fsph

@@ -1,0 +1,23 @@
+// Overloaded math wrappers that resolve to the right precision on host and device.
+#pragma once
+#include <cmath>
+#include "hd.h"
+
+namespace fsph {
+FIBERSPH_INL float  fsqrt(float x)  { return sqrtf(x); }
+FIBERSPH_INL double fsqrt(double x) { return sqrt(x); }
+FIBERSPH_INL float  fpow(float x, float y)   { return powf(x, y); }
+FIBERSPH_INL double fpow(double x, double y) { return pow(x, y); }
+FIBERSPH_INL float  fexp(float x)  { return expf(x); }
+FIBERSPH_INL double fexp(double x) { return exp(x); }
+FIBERSPH_INL float  fexpm1(float x)  { return expm1f(x); }
+FIBERSPH_INL double fexpm1(double x) { return expm1(x); }
+FIBERSPH_INL float  fabsr(float x)  { return fabsf(x); }
+FIBERSPH_INL double fabsr(double x) { return fabs(x); }
+FIBERSPH_INL float  ffloor(float x)  { return floorf(x); }
+FIBERSPH_INL double ffloor(double x) { return floor(x); }
+template <class T> FIBERSPH_INL T fmin2(T a, T b) { return a < b ? a : b; }
+template <class T> FIBERSPH_INL T fmax2(T a, T b) { return a > b ? a : b; }
+template <class T> FIBERSPH_INL bool ffinite(T x) { return x == x && x - x == T(0); }
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace fsph

@@ -1,0 +1,82 @@
+// The per-particle interaction body (PHYSICS.md section 1), the same on every engine.
+//   Continuity: drho_a/dt = sum_b m_b v_ab . gradW_ab + D_a
+//   Momentum:   dv_a/dt   = -sum_b m_b (P_a + P_b)/(rho_a rho_b) gradW_ab + viscous_a   (+ g, added later)
+//   Artificial viscosity (Monaghan): Pi_ab = -alpha c0 mu_ab / rhobar for v_ab.r_ab < 0,
+//     mu_ab = h v_ab.r_ab / (r_ab^2 + eta^2); acceleration -sum_b m_b Pi_ab gradW_ab.
+//   Laminar (Lo & Shao): sum_b m_b 4 nu r_ab.gradW_ab / ((rho_a + rho_b)(r_ab^2 + eta^2)) v_ab.
+//   Density diffusion D_a = 2 delta h c0 sum_b psi_ab r_ab.gradW_ab / (r_ab^2 + eta^2) V_b with
+//     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
+//     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
+// Boundary particles (DBC) only integrate continuity, from fluid neighbours.
+// Units: SI. r_ab = x_a - x_b, v_ab = v_a - v_b.
+#pragma once
+#include "core/hd.h"
+#include "neighbours/cell_grid.h"
+#include "particles/particle_view.h"
+#include "physics/sph_params.h"
+
+namespace fsph {
+
+template <class Real> struct InteractionResult {
+  Vec3<Real> ace;
+  Real arho;
+  Real viscdt;
+};
+
+template <class Real, class Kernel, int Visco, int Ddt>
+FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
+                                                        const unsigned* cell_begin, const unsigned* cell_end,
+                                                        const SphParams<Real>& p, const Kernel& k) {
+  const Vec3d pi = v.pos[i];
+  const Vec3<Real> vi = v.vel[i];
+  const Real rhoi = v.rho[i], pri = v.press[i];
+  const bool fluid_i = v.kind[i] == kKindFluid;
+  Vec3<Real> ace{0, 0, 0};
+  Real arho = 0, ddt = 0, viscdt = 0;
+  for_each_neighbour(g, cell_begin, cell_end, v.pos, pi, [&](unsigned j, const Vec3d& dxd, double r2d) {
+    if (r2d >= double(p.support2) || j == i) return;
+    const bool fluid_j = v.kind[j] == kKindFluid;
+    if (!fluid_i && !fluid_j) return;  // boundary-boundary pairs do not interact
+    const Real r2 = Real(r2d);
+    const Vec3<Real> dx = vcast<Real>(dxd);
+    const Real fac = k.fac(fsqrt(r2));
+    const Real mj = fluid_j ? p.massfluid : p.massbound;
+    const Vec3<Real> dv = vi - v.vel[j];
+    const Real dvdx = dot(dv, dx);
+    const Real rhoj = v.rho[j];
+    arho += mj * fac * dvdx;
+    const Real dot_rr2 = dvdx / (r2 + p.eta2);
+    viscdt = fmax2(viscdt, fabsr(p.h * dot_rr2));
+    if (!fluid_i) return;
+    // Pressure.
+    const Real prs = (pri + v.press[j]) / (rhoi * rhoj);
+    Real f = -mj * prs * fac;  // acceleration = f * r_ab
+    // Viscosity.
+    const Real visc = fluid_j ? p.visco : p.visco_bound;
+    if constexpr (Visco == kViscoArtificial) {
+      if (dvdx < Real(0)) {
+        const Real pi_ab = -visc * p.c0 * p.h * dot_rr2 / (Real(0.5) * (rhoi + rhoj));
+        f += -mj * pi_ab * fac;
+      }
+      ace += f * dx;
+    } else {
+      ace += f * dx;
+      const Real lam = mj * Real(4) * visc * fac * r2 / ((rhoi + rhoj) * (r2 + p.eta2));
+      ace += lam * dv;
+    }
+    // Density diffusion: fluid-fluid pairs, and fluid-boundary for the "full" Fourtakas.
+    if constexpr (Ddt != kDdtNone) {
+      if (fluid_j || Ddt == kDdtFourtakasFull) {
+        Real psi = rhoi - rhoj;
+        if constexpr (Ddt == kDdtFourtakas || Ddt == kDdtFourtakasFull) {
+          const Real base = Real(1) + dot(p.ddt_g, dx);
+          psi -= p.eos.rho0 * (fpow(base, Real(1) / p.eos.gamma) - Real(1));
+        }
+        ddt += psi * fac * r2 / (r2 + p.eta2) * (mj / rhoj);
+      }
+    }
+  });
+  return {ace, arho + p.ddt_coef * ddt, viscdt};
+}
+
+}  // namespace fsph

@@ -1,0 +1,57 @@
+// SPH kernels with support 2h, normalised in 2-D and 3-D (PHYSICS.md section 1).
+//   q = r/h.
+//   Cubic spline (Monaghan & Lattanzio 1985):
+//     W = a (1 - 1.5 q^2 + 0.75 q^3) for q < 1,  a 0.25 (2 - q)^3 for 1 <= q < 2,
+//     a = 10/(7 pi h^2) (2-D), 1/(pi h^3) (3-D).
+//   Wendland C2 (DualSPHysics "Wendland"):
+//     W = a (1 - q/2)^4 (2 q + 1) for q < 2,  a = 7/(4 pi h^2) (2-D), 21/(16 pi h^3) (3-D).
+// gradW_ab = fac(r) * r_ab with r_ab = x_a - x_b; fac = (dW/dr)/r (units 1/m^(dim+2)).
+#pragma once
+#include "core/hd.h"
+#include "core/math.h"
+
+namespace fsph {
+
+template <class Real> struct CubicKernel {
+  Real h, inv_h, a;  // a: normalisation
+  FIBERSPH_INL static CubicKernel make(double h, int dim) {
+    const double a = dim == 2 ? 10.0 / (7.0 * kPi * h * h) : 1.0 / (kPi * h * h * h);
+    return {Real(h), Real(1.0 / h), Real(a)};
+  }
+  FIBERSPH_INL Real w(Real r) const {
+    const Real q = r * inv_h;
+    if (q < Real(1)) return a * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+    if (q < Real(2)) { const Real t = Real(2) - q; return a * Real(0.25) * t * t * t; }
+    return Real(0);
+  }
+  FIBERSPH_INL Real fac(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= Real(2) || r <= Real(0)) return Real(0);
+    // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise.
+    const Real dwdq = q < Real(1) ? (Real(-3) * q + Real(2.25) * q * q) : (Real(-0.75) * (Real(2) - q) * (Real(2) - q));
+    return a * inv_h * dwdq / r;
+  }
+};
+
+template <class Real> struct WendlandKernel {
+  Real h, inv_h, a;
+  FIBERSPH_INL static WendlandKernel make(double h, int dim) {
+    const double a = dim == 2 ? 7.0 / (4.0 * kPi * h * h) : 21.0 / (16.0 * kPi * h * h * h);
+    return {Real(h), Real(1.0 / h), Real(a)};
+  }
+  FIBERSPH_INL Real w(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= Real(2)) return Real(0);
+    const Real t = Real(1) - Real(0.5) * q;
+    return a * t * t * t * t * (Real(2) * q + Real(1));
+  }
+  FIBERSPH_INL Real fac(Real r) const {
+    // dW/dr = a/h * (-5 q (1 - q/2)^3), so fac = -5 a (1 - q/2)^3 / h^2: finite at r = 0.
+    const Real q = r * inv_h;
+    if (q >= Real(2)) return Real(0);
+    const Real t = Real(1) - Real(0.5) * q;
+    return Real(-5) * a * t * t * t * inv_h * inv_h;
+  }
+};
+
+}  // namespace fsph

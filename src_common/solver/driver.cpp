@@ -1,0 +1,159 @@
+#include "solver/driver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "particles/particle_view.h"
+#include "physics/time_step.h"
+
+namespace fsph {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_signal(int) { g_interrupted = 1; }
+
+std::string hms(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--:--";
+  const long t = long(s + 0.5);
+  char b[32];
+  std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return b;
+}
+
+struct RunStats {
+  std::uint64_t steps = 0;
+  double t = 0, wall = 0, step_wall = 0, dt_min_seen = 1e300, dt_max_seen = 0;
+  std::uint64_t particle_steps = 0;  // sum over steps of active particles
+  int snapshots = 0;
+};
+
+void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, const RunStats& st,
+                    const std::string& status) {
+  const EngineCounters c = e.counters();
+  nlohmann::json j;
+  j["format"] = "fibersph-run";
+  j["version"] = 1;
+  j["case"] = s.case_name;
+  j["case_file"] = s.case_file;
+  j["engine"] = e.name();
+  j["device"] = e.device();
+  j["precision"] = ctx.precision;
+  j["threads"] = ctx.threads;
+  j["dimension"] = s.dim;
+  j["particles"] = {{"total", s.pos.size()},
+                    {"fluid", s.count(kKindFluid)},
+                    {"fixed_boundary", s.count(kKindFixedBound)},
+                    {"moving_boundary", s.count(kKindMovingBound)},
+                    {"active_at_end", e.active_particles()}};
+  j["constants"] = {{"dp", s.dp}, {"h", s.h}, {"c0", s.c0}, {"B", s.b}, {"rho0", s.rho0}, {"gamma", s.gamma},
+                    {"hswl", s.hswl}, {"massfluid", s.massfluid}, {"massbound", s.massbound}, {"cfl", s.cfl},
+                    {"dt_min", s.dt_min}, {"dt_ini", s.dt_ini}};
+  j["steps"] = st.steps;
+  j["simulated_time"] = st.t;
+  j["time_max"] = s.time_max;
+  j["wall_seconds"] = st.wall;
+  j["step_seconds"] = st.step_wall;  // wall time in time steps, without start-up and snapshot output
+  j["ns_per_particle_step"] = st.particle_steps ? st.step_wall * 1e9 / double(st.particle_steps) : 0.0;
+  j["bytes_per_particle"] = e.bytes_per_particle();
+  j["snapshots"] = st.snapshots;
+  j["dt"] = {{"min", st.steps ? st.dt_min_seen : 0.0}, {"max", st.dt_max_seen}, {"clamped_to_dtmin", c.dt_clamped},
+             {"limited_by", {{"force", c.dt_limit[kDtForce]}, {"courant", c.dt_limit[kDtCourant]},
+                             {"viscous", c.dt_limit[kDtViscous]}, {"fixed", c.dt_limit[kDtFixed]}}}};
+  j["excluded"] = {{"total", c.excluded()}, {"out_of_domain", c.excluded_domain},
+                   {"density_out_of_range", c.excluded_rho}, {"not_finite", c.excluded_nonfinite}};
+  j["status"] = status;
+  write_file_atomic(ctx.outdir + "/run.json", j.dump(2) + "\n");
+}
+
+}  // namespace
+
+RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
+  namespace fs = std::filesystem;
+  fs::create_directories(ctx.outdir);
+  g_interrupted = 0;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  RunStats st;
+  const std::size_t nfluid0 = s.count(kKindFluid);
+  auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  auto save = [&](double t) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/part_%04d.fsph", st.snapshots);
+    Snapshot sn = e.snapshot(t, st.steps);
+    sn.attributes["case"] = s.case_name;
+    sn.attributes["engine"] = e.name();
+    sn.attributes["precision"] = ctx.precision;
+    sn.attributes["dim"] = std::to_string(s.dim);
+    sn.attributes["dp"] = std::to_string(s.dp);
+    sn.attributes["h"] = std::to_string(s.h);
+    write_snapshot(ctx.outdir + name, sn);
+    ++st.snapshots;
+    st.wall = wall();
+    write_run_json(s, e, ctx, st, "running");
+  };
+
+  std::string status = "completed";
+  bool ok = true;
+  save(0.0);
+  double next_out = s.time_out;
+  double last_saved = 0.0, last_print = 0.0;
+  const double eps = 1e-9 * s.time_max;
+  while (st.t < s.time_max - eps) {
+    if (g_interrupted) { status = "interrupted by signal"; ok = false; break; }
+    if (s.max_steps >= 0 && st.steps >= std::uint64_t(s.max_steps)) { status = "completed: reached --max-steps"; break; }
+    const std::size_t nact = e.active_particles();
+    const auto ts = clock::now();
+    const StepInfo si = e.step(st.t);
+    st.step_wall += std::chrono::duration<double>(clock::now() - ts).count();
+    if (!std::isfinite(si.dt) || si.dt <= 0) {
+      status = "diverged: time step became " + std::to_string(si.dt) + " at t=" + std::to_string(st.t);
+      ok = false;
+      break;
+    }
+    st.t += si.dt;
+    ++st.steps;
+    st.particle_steps += nact;
+    st.dt_min_seen = std::min(st.dt_min_seen, si.dt);
+    st.dt_max_seen = std::max(st.dt_max_seen, si.dt);
+    const EngineCounters c = e.counters();
+    if (double(c.excluded()) > s.params.parts_out_max * double(nfluid0) || e.fluid_particles() == 0) {
+      status = "diverged: " + std::to_string(c.excluded()) + " of " + std::to_string(nfluid0) +
+               " fluid particles excluded by t=" + std::to_string(st.t) + " s (" + std::to_string(c.excluded_domain) +
+               " left the domain, " + std::to_string(c.excluded_rho) + " density out of [RhopOutMin, RhopOutMax], " +
+               std::to_string(c.excluded_nonfinite) + " not finite); PartsOutMax=" + std::to_string(s.params.parts_out_max);
+      ok = false;
+      break;
+    }
+    if (st.t >= next_out - eps) {
+      save(st.t);
+      last_saved = st.t;
+      while (next_out <= st.t + eps) next_out += s.time_out;
+    }
+    const double w = wall();
+    if (!ctx.quiet && w - last_print >= 2.0) {
+      last_print = w;
+      const double rate = st.steps / w;
+      const double eta = st.t > 0 ? w * (s.time_max - st.t) / st.t : -1;
+      std::fprintf(stderr, "  t=%.4f/%.4f s  step %llu  dt=%.3g s  %.1f steps/s  %lu particles  ETA %s\n", st.t,
+                   s.time_max, (unsigned long long)st.steps, si.dt, rate, (unsigned long)nact, hms(eta).c_str());
+    }
+  }
+  st.wall = wall();
+  if (ok && st.t > last_saved + eps) save(st.t);
+  if (!ok && st.steps > 0 && st.t > last_saved + eps && status.rfind("interrupted", 0) == 0) save(st.t);
+  st.wall = wall();
+  write_run_json(s, e, ctx, st, status);
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  return {status, ok, st.steps, st.t, st.wall};
+}
+
+}  // namespace fsph

@@ -1,0 +1,46 @@
+// What the time loop needs from an engine (CPU or GPU). Host-side interface: engines own
+// memory and run loops; every formula they apply comes from src_common/physics.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "io/snapshot.h"
+#include "solver/sim_setup.h"
+
+namespace fsph {
+
+struct EngineCounters {
+  std::uint64_t excluded_domain = 0, excluded_rho = 0, excluded_nonfinite = 0;
+  std::uint64_t dt_clamped = 0;     // steps whose dt was raised to DtMin
+  std::uint64_t dt_limit[4] = {};  // how often each DtLimit decided the step
+  std::uint64_t excluded() const { return excluded_domain + excluded_rho + excluded_nonfinite; }
+};
+
+struct StepInfo {
+  double dt;
+  int limit;  // DtLimit
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual std::string name() const = 0;    // "cpu" or "gpu"
+  virtual std::string device() const = 0;  // processor / GPU model
+  // Advance the state from time t by one step; the engine chooses dt.
+  virtual StepInfo step(double t) = 0;
+  // Current particle state as a snapshot (copied to the host).
+  virtual Snapshot snapshot(double t, std::uint64_t step) const = 0;
+  virtual std::size_t active_particles() const = 0;
+  virtual std::size_t fluid_particles() const = 0;
+  virtual EngineCounters counters() const = 0;
+  virtual double bytes_per_particle() const = 0;
+};
+
+struct EngineOptions {
+  int threads = 0;         // CPU threads, 0 = OpenMP default
+  int gpu_id = 0;
+  bool double_precision = true;
+};
+
+}  // namespace fsph

@@ -1,0 +1,190 @@
+#include "solver/sim_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/error.h"
+#include "physics/eos.h"
+#include "particles/particle_view.h"
+
+namespace fsph {
+
+std::size_t SimSetup::count(std::uint8_t k) const { return std::size_t(std::count(kind.begin(), kind.end(), k)); }
+
+namespace {
+
+int param_line(const Parameters& p, const std::string& key) {
+  auto it = p.raw.find(key);
+  return it == p.raw.end() ? 0 : it->second.second;
+}
+
+double bound_value(const DomainBound& b, double def, double extent, bool is_min) {
+  (void)is_min;
+  switch (b.mode) {
+    case DomainBound::Mode::absolute: return b.value;
+    case DomainBound::Mode::default_percent: return def + b.value / 100.0 * extent;
+    default: return def + b.value;
+  }
+}
+
+// Hydrostatic density below the free surface: rho(P = rho0 |g| depth) from the Tait EOS.
+void hydrostatic_densities(SimSetup& s, int mode) {
+  const double g = std::sqrt(norm2(s.gravity));
+  const TaitEos<double> eos{s.rho0, s.b, s.gamma};
+  std::map<std::pair<long long, long long>, double> column_top;  // (ix, iy) -> highest fluid z
+  double top = -1e300;
+  auto key = [&](const Vec3d& p) { return std::make_pair(std::llround(p.x / s.dp), std::llround(p.y / s.dp)); };
+  for (std::size_t i = 0; i < s.pos.size(); ++i) {
+    if (s.kind[i] != kKindFluid) continue;
+    top = std::max(top, s.pos[i].z);
+    auto k = key(s.pos[i]);
+    auto it = column_top.find(k);
+    if (it == column_top.end() || it->second < s.pos[i].z) column_top[k] = s.pos[i].z;
+  }
+  for (std::size_t i = 0; i < s.pos.size(); ++i) {
+    double ztop = top;
+    if (mode == 2) {
+      auto it = column_top.find(key(s.pos[i]));
+      if (it == column_top.end()) continue;  // no fluid above: rho0
+      ztop = it->second;
+    }
+    const double depth = std::max(0.0, ztop - s.pos[i].z);
+    s.rho[i] = eos.density(s.rho0 * g * depth);
+  }
+}
+
+}  // namespace
+
+SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOverrides& o) {
+  SimSetup s;
+  s.case_name = c.name;
+  s.case_file = c.file;
+  s.params = c.params;
+  s.dim = c.two_d ? 2 : 3;
+  s.dp = o.dp > 0 ? o.dp : c.dp;
+  const Constants& k = c.constants;
+  s.gravity = k.gravity;
+  s.rho0 = k.rhop0;
+  s.gamma = k.gamma;
+  s.cfl = k.cflnumber;
+  s.motions = c.motions;
+  const Parameters& p = c.params;
+
+  if (p.visco_treatment == 2)
+    throw CaseError(c.file, param_line(p, "ViscoTreatment"), "parameter", "value",
+                    "ViscoTreatment 2 (laminar+SPS) is not implemented yet", "1 artificial, 3 laminar");
+  if (p.shifting != 0)
+    throw CaseError(c.file, param_line(p, "Shifting"), "parameter", "value",
+                    "particle shifting is not implemented yet", "0");
+
+  // Initial state from the generator (boundary first, as generated).
+  const std::size_t n = g.pos.size();
+  s.pos = g.pos;
+  s.mk = g.mk;
+  s.kind = g.kind;
+  s.vel.assign(n, Vec3d{0, 0, 0});
+  s.rho.assign(n, s.rho0);
+  s.idp.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.idp[i] = std::uint32_t(i);
+  for (const auto& iv : c.initials)
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.kind[i] == kKindFluid && s.mk[i] == iv.mkfluid) s.vel[i] = iv.vel;
+
+  // Derived constants (DualSPHysics conventions).
+  double zmin = 1e300, zmax = -1e300;
+  std::size_t nfluid = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.kind[i] == kKindFluid) {
+      zmin = std::min(zmin, s.pos[i].z);
+      zmax = std::max(zmax, s.pos[i].z);
+      ++nfluid;
+    }
+  if (nfluid == 0) throw CaseError(c.file, 0, "casedef", "", "the case has no fluid particles", "");
+  const double gabs = std::sqrt(norm2(s.gravity));
+  // Auto: the height the fluid particles fill (their span plus one dp of their own volume).
+  s.hswl = k.hswl.automatic ? zmax - zmin + s.dp : k.hswl.value;
+  s.speedsystem = k.speedsystem.automatic ? std::sqrt(gabs * s.hswl) : k.speedsystem.value;
+  if (!k.b.automatic && k.speedsound.automatic) {
+    s.b = k.b.value;
+    s.c0 = std::sqrt(s.b * s.gamma / s.rho0);
+  } else {
+    s.c0 = k.speedsound.automatic ? k.coefsound * s.speedsystem : k.speedsound.value;
+    s.b = k.b.automatic ? s.c0 * s.c0 * s.rho0 / s.gamma : k.b.value;
+  }
+  if (!(s.c0 > 0))
+    throw CaseError(c.file, 0, "speedsound", "value",
+                    "the speed of sound is zero (no gravity or no water depth): give it explicitly",
+                    "value > 0 with auto=\"false\"");
+  if (!k.h.automatic) s.h = k.h.value;
+  else if (k.hdp > 0) s.h = k.hdp * s.dp;
+  else s.h = k.coefh * std::sqrt(double(s.dim) * s.dp * s.dp);
+  const double cell_volume = s.dim == 2 ? s.dp * s.dp : s.dp * s.dp * s.dp;
+  s.massfluid = k.massfluid.automatic ? s.rho0 * cell_volume / (k.lattice_fluid == 2 ? 2 : 1) : k.massfluid.value;
+  s.massbound = k.massbound.automatic ? s.rho0 * cell_volume / (k.lattice_bound == 2 ? 2 : 1) : k.massbound.value;
+  // DualSPHysics' automatic DtIni = h/c0 and DtMin = CoefDtMin h/c0 assume the acoustic limit
+  // dominates; with a physical viscosity neither may exceed the viscous limit.
+  double dt_ref = s.h / s.c0;
+  if (p.visco_treatment != 1 && p.visco > 0)
+    dt_ref = std::min(dt_ref, p.visc_dt_coef * s.h * s.h / (p.visco * std::max(1.0, p.visco_bound_factor)));
+  s.dt_ini = p.dt_ini > 0 ? p.dt_ini : dt_ref;
+  s.dt_min = p.dt_min > 0 ? p.dt_min : p.coef_dt_min * dt_ref;
+  s.time_max = o.tmax > 0 ? o.tmax : p.time_max;
+  s.time_out = o.tout > 0 ? o.tout : p.time_out;
+  s.max_steps = o.max_steps;
+
+  if (k.rhopgradient == 2 || k.rhopgradient == 3) hydrostatic_densities(s, k.rhopgradient);
+
+  // Simulation domain: particle bounding box, modified by simulationdomain.
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& q : s.pos) {
+    const double x[3] = {q.x, q.y, q.z};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], x[a]);
+      hi[a] = std::max(hi[a], x[a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double ext = hi[a] - lo[a];
+    s.domain.periodic[a] = p.periodic[a] ? 1 : 0;
+    if (p.periodic[a]) {
+      s.domain.min[a] = lo[a] - 0.5 * s.dp;
+      s.domain.max[a] = hi[a] + 0.5 * s.dp;
+    } else {
+      s.domain.min[a] = bound_value(p.posmin[a], lo[a], ext, true);
+      s.domain.max[a] = bound_value(p.posmax[a], hi[a], ext, false);
+    }
+  }
+  if (s.dim == 2) {  // particles stay on their plane; a y-extent of one dp keeps them inside
+    s.domain.min[1] = lo[1] - s.dp;
+    s.domain.max[1] = hi[1] + s.dp;
+    s.domain.periodic[1] = 0;
+  }
+  for (int a = 0; a < 3; ++a)
+    if (!(s.domain.max[a] > s.domain.min[a]) && !(s.dim == 2 && a == 1))
+      throw CaseError(c.file, 0, "simulationdomain", "posmax", "the simulation domain is empty along axis " + std::string(1, "xyz"[a]), "posmax > posmin");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x[3] = {s.pos[i].x, s.pos[i].y, s.pos[i].z};
+    for (int a = 0; a < 3; ++a)
+      if (x[a] < s.domain.min[a] || x[a] > s.domain.max[a])
+        throw CaseError(c.file, 0, "simulationdomain", "posmin/posmax",
+                        "particles were generated outside the simulation domain", "a domain that contains every particle");
+  }
+  return s;
+}
+
+std::string describe(const SimSetup& s) {
+  std::ostringstream o;
+  o << "case " << s.case_name << " (" << s.dim << "-D): " << s.pos.size() << " particles ("
+    << s.count(kKindFluid) << " fluid, " << s.count(kKindFixedBound) << " fixed boundary, "
+    << s.count(kKindMovingBound) << " moving boundary)\n"
+    << "  dp=" << s.dp << " h=" << s.h << " hswl=" << s.hswl << " speedsystem=" << s.speedsystem
+    << " c0=" << s.c0 << " B=" << s.b << " massfluid=" << s.massfluid << " massbound=" << s.massbound
+    << " DtIni=" << s.dt_ini << " DtMin=" << s.dt_min << "\n"
+    << "  domain [" << s.domain.min[0] << ", " << s.domain.min[1] << ", " << s.domain.min[2] << "] - ["
+    << s.domain.max[0] << ", " << s.domain.max[1] << ", " << s.domain.max[2] << "]";
+  return o.str();
+}
+
+}  // namespace fsph

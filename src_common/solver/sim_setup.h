@@ -1,0 +1,46 @@
+// From a parsed case and its generated particles to everything a run starts from:
+// derived constants (h, B, c0, masses, hswl: PHYSICS.md section 1), initial state, domain.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "case/case_def.h"
+#include "case/generated_particles.h"
+#include "physics/particle_checks.h"
+
+namespace fsph {
+
+struct RunOverrides {
+  double dp = 0;         // --dp
+  double tmax = -1;      // --tmax
+  double tout = -1;      // --tout
+  long long max_steps = -1;
+};
+
+struct SimSetup {
+  std::string case_name, case_file;
+  int dim = 3;
+  double dp = 0, h = 0, b = 0, c0 = 0, rho0 = 1000, gamma = 7, cfl = 0.2;
+  double hswl = 0, speedsystem = 0, massfluid = 0, massbound = 0;
+  Vec3d gravity{0, 0, 0};
+  double dt_ini = 0, dt_min = 0;
+  double time_max = 1, time_out = 0.01;
+  long long max_steps = -1;
+  Parameters params;
+  DomainBox domain{};
+  std::vector<MotionObject> motions;
+  // Initial state, boundary particles first.
+  std::vector<Vec3d> pos, vel;
+  std::vector<double> rho;
+  std::vector<std::uint16_t> mk;
+  std::vector<std::uint8_t> kind;
+  std::vector<std::uint32_t> idp;
+  std::size_t count(std::uint8_t k) const;
+};
+
+SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOverrides& o);
+// Human-readable summary of the derived constants (printed at start).
+std::string describe(const SimSetup& s);
+
+}  // namespace fsph

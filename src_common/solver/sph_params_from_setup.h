@@ -1,0 +1,31 @@
+// SphParams in the engine's precision from the run setup (shared by both engines).
+#pragma once
+#include "physics/sph_params.h"
+#include "solver/sim_setup.h"
+
+namespace fsph {
+
+template <class Real> SphParams<Real> sph_params_from_setup(const SimSetup& s) {
+  SphParams<Real> p{};
+  p.h = Real(s.h);
+  p.support2 = Real(4 * s.h * s.h);
+  p.eta2 = Real(0.01 * s.h * s.h);
+  p.c0 = Real(s.c0);
+  p.eos = TaitEos<Real>{Real(s.rho0), Real(s.b), Real(s.gamma)};
+  p.massfluid = Real(s.massfluid);
+  p.massbound = Real(s.massbound);
+  p.visco = Real(s.params.visco);
+  p.visco_bound = Real(s.params.visco * s.params.visco_bound_factor);
+  p.ddt_coef = s.params.density_dt ? Real(2 * s.params.density_dt_value * s.h * s.c0) : Real(0);
+  p.ddt_g = Vec3<Real>{Real(s.rho0 * s.gravity.x / s.b), Real(s.rho0 * s.gravity.y / s.b), Real(s.rho0 * s.gravity.z / s.b)};
+  p.gravity = vcast<Real>(s.gravity);
+  return p;
+}
+
+// Largest kinematic viscosity for the viscous time-step limit (0 for artificial viscosity).
+inline double max_kinematic_viscosity(const SimSetup& s) {
+  if (s.params.visco_treatment == kViscoArtificial) return 0.0;
+  return s.params.visco * (s.params.visco_bound_factor > 1 ? s.params.visco_bound_factor : 1.0);
+}
+
+}  // namespace fsph

@@ -1,0 +1,36 @@
+// Raw pointers to an engine's particle arrays (host memory on the CPU, device memory on the
+// GPU), passed by value into the loop bodies. Arrays an algorithm does not use are null.
+#pragma once
+#include <cstdint>
+
+#include "core/vec3.h"
+#include "particles/particle_view.h"
+
+namespace fsph {
+
+template <class Real> struct StateArrays {
+  unsigned n;
+  Vec3d* pos;
+  Vec3<Real>* vel;
+  Real* rho;
+  Real* press;
+  std::uint8_t* kind;
+  std::uint16_t* mk;
+  std::uint32_t* idp;
+  std::uint8_t* excl;  // ExclusionReason, set when a particle must leave the run
+  // Verlet: previous step. Symplectic: state at the start of the step.
+  Vec3<Real>* velm1;
+  Real* rhom1;
+  Vec3d* pospre;
+  Vec3<Real>* velpre;
+  Real* rhopre;
+  // Rates of the last interaction pass.
+  Vec3<Real>* ace;
+  Real* arho;
+  Real* viscdt;
+  Real* ace2;  // |dv/dt|^2 of fluid particles (0 elsewhere), for the force time step
+
+  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind}; }
+};
+
+}  // namespace fsph

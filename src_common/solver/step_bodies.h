@@ -1,0 +1,134 @@
+// Loop bodies of a time step: one particle each, called as body(i) by the CPU engine's
+// OpenMP loops and by the GPU engine's kernels alike. They hold only plain values and
+// pointers, and every formula they apply lives in src_common/physics.
+#pragma once
+#include "neighbours/cell_grid.h"
+#include "physics/integrators.h"
+#include "physics/interaction.h"
+#include "physics/particle_checks.h"
+#include "solver/state_arrays.h"
+
+namespace fsph {
+
+template <class Real> struct PressureBody {
+  StateArrays<Real> a;
+  TaitEos<Real> eos;
+  FIBERSPH_INL void operator()(unsigned i) const { a.press[i] = eos.pressure(a.rho[i]); }
+};
+
+template <class Real, class Kernel, int Visco, int Ddt> struct InteractionBody {
+  StateArrays<Real> a;
+  CellGrid grid;
+  const unsigned* cell_begin;
+  const unsigned* cell_end;
+  SphParams<Real> p;
+  Kernel k;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    const InteractionResult<Real> r =
+        interaction_forces<Real, Kernel, Visco, Ddt>(i, a.view(), grid, cell_begin, cell_end, p, k);
+    Vec3<Real> ace = r.ace;
+    Real ace2 = 0;
+    if (a.kind[i] == kKindFluid) {
+      ace += p.gravity;
+      ace2 = norm2(ace);
+    }
+    a.ace[i] = ace;
+    // A non-finite rate excludes its particle after the step; it must not decide dt.
+    a.ace2[i] = ffinite(ace2) ? ace2 : Real(0);
+    a.arho[i] = r.arho;
+    a.viscdt[i] = ffinite(r.viscdt) ? r.viscdt : Real(0);
+  }
+};
+
+// Prescribed motion of one boundary object over the step.
+template <class Real> struct MotionBody {
+  StateArrays<Real> a;
+  int mk;
+  Vec3d disp;
+  Vec3<Real> vel;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindMovingBound || a.mk[i] != mk) return;
+    a.pos[i] = a.pos[i] + disp;
+    a.vel[i] = vel;
+    if (a.velm1) a.velm1[i] = vel;
+    if (a.velpre) a.velpre[i] = vel;
+  }
+};
+
+template <class Real> struct VerletBody {
+  StateArrays<Real> a;
+  double dt;
+  bool euler;
+  Real rho0;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) {
+      const FluidUpdate<Real> u = verlet_fluid(a.vel[i], a.velm1[i], a.rho[i], a.rhom1[i], a.ace[i], a.arho[i], dt, euler);
+      a.pos[i] = a.pos[i] + u.dpos;
+      a.velm1[i] = a.vel[i];
+      a.vel[i] = u.vel;
+      a.rhom1[i] = a.rho[i];
+      a.rho[i] = u.rho;
+    } else {
+      const Real r = verlet_bound_rho(a.rho[i], a.rhom1[i], a.arho[i], dt, euler, rho0);
+      a.rhom1[i] = a.rho[i];
+      a.rho[i] = r;
+    }
+  }
+};
+
+template <class Real> struct SaveStartBody {  // symplectic: remember the state at the start of the step
+  StateArrays<Real> a;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    a.pospre[i] = a.pos[i];
+    a.velpre[i] = a.vel[i];
+    a.rhopre[i] = a.rho[i];
+  }
+};
+
+template <class Real> struct SymplecticPredictBody {
+  StateArrays<Real> a;
+  double dt;
+  Real rho0;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) {
+      const FluidUpdate<Real> u = symplectic_predict(a.velpre[i], a.rhopre[i], a.ace[i], a.arho[i], dt);
+      a.pos[i] = a.pospre[i] + u.dpos;
+      a.vel[i] = u.vel;
+      a.rho[i] = u.rho;
+    } else {
+      const Real r = a.rhopre[i] + Real(0.5 * dt) * a.arho[i];
+      a.rho[i] = r < rho0 ? rho0 : r;
+    }
+  }
+};
+
+template <class Real> struct SymplecticCorrectBody {
+  StateArrays<Real> a;
+  double dt;
+  Real rho0;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) {
+      const FluidUpdate<Real> u = symplectic_correct(a.velpre[i], a.rhopre[i], a.rho[i], a.ace[i], a.arho[i], dt);
+      a.pos[i] = a.pospre[i] + u.dpos;
+      a.vel[i] = u.vel;
+      a.rho[i] = u.rho;
+    } else {
+      const Real r = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
+      a.rho[i] = r < rho0 ? rho0 : r;
+    }
+  }
+};
+
+// Wraps periodic axes and marks fluid particles that must be excluded.
+template <class Real> struct CheckBody {
+  StateArrays<Real> a;
+  DomainBox domain;
+  Real rho_min, rho_max;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid || a.excl[i] != kKeep) return;
+    a.pos[i] = wrap_periodic(a.pos[i], domain);
+    a.excl[i] = check_fluid_particle(a.pos[i], a.vel[i], a.rho[i], domain, rho_min, rho_max);
+  }
+};
+
+}  // namespace fsph

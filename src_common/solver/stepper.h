@@ -1,0 +1,120 @@
+// One time step (Verlet or Symplectic, PHYSICS.md section 1) as a sequence of loop bodies,
+// written once for both engines. The Backend owns the arrays and provides:
+//   StateArrays<Real> arrays();            current pointers and count
+//   void sort_cells();                     sort by cell, drop excluded particles, rebuild ranges
+//   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
+//   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
+//   double max_of(const Real* x, unsigned n);                        max(0, x[0..n))
+#pragma once
+#include <cmath>
+
+#include "physics/dispatch.h"
+#include "physics/time_step.h"
+#include "solver/engine.h"
+#include "solver/motion.h"
+#include "solver/sph_params_from_setup.h"
+#include "solver/step_bodies.h"
+
+namespace fsph {
+
+template <class Real, class Backend> class Stepper {
+ public:
+  Stepper(const SimSetup& s, Backend& b)
+      : s_(s), b_(b), motion_(s.motions), p_(sph_params_from_setup<Real>(s)), max_nu_(max_kinematic_viscosity(s)),
+        dt_pre_(s.dt_ini) {}
+
+  bool symplectic() const { return s_.params.step_algorithm == 2; }
+  StepInfo step(double t) { return symplectic() ? step_symplectic(t) : step_verlet(t); }
+  // dt statistics (the backend adds the exclusion counts).
+  const EngineCounters& dt_counters() const { return c_; }
+  const SphParams<Real>& params() const { return p_; }
+
+ private:
+  void rates(double& max_ace, double& max_viscdt) {
+    const StateArrays<Real> a = b_.arrays();
+    b_.for_each(a.n, PressureBody<Real>{a, p_.eos});
+    dispatch_physics<Real>(s_.params.kernel, s_.params.visco_treatment, s_.params.density_dt,
+                           [&](auto ktag, auto vtag, auto dtag) {
+      using K = typename decltype(ktag)::type;
+      b_.for_each(a.n, InteractionBody<Real, K, decltype(vtag)::value, decltype(dtag)::value>{
+                           a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)});
+    });
+    max_ace = std::sqrt(b_.max_of(a.ace2, a.n));
+    max_viscdt = b_.max_of(a.viscdt, a.n);
+  }
+
+  StepInfo pick_dt(double max_ace, double max_viscdt) {
+    StepInfo si;
+    if (s_.params.dt_fixed > 0) {
+      si = {s_.params.dt_fixed, kDtFixed};
+    } else {
+      const DtChoice d = choose_dt(s_.h, s_.cfl, s_.c0, max_ace, max_viscdt, max_nu_, s_.params.visc_dt_coef);
+      si = {d.dt, d.limit};
+      if (!(si.dt >= s_.dt_min)) {  // also catches NaN
+        si.dt = s_.dt_min;
+        ++c_.dt_clamped;
+      }
+    }
+    ++c_.dt_limit[si.limit];
+    return si;
+  }
+
+  void move_boundaries(double t, double dt) {
+    if (motion_.empty()) return;
+    const StateArrays<Real> a = b_.arrays();
+    for (const ObjectMove& m : motion_.advance(t, dt)) b_.for_each(a.n, MotionBody<Real>{a, m.mk, m.disp, vcast<Real>(m.vel)});
+  }
+
+  void check() {
+    const StateArrays<Real> a = b_.arrays();
+    b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max)});
+  }
+
+  StepInfo step_verlet(double t) {
+    b_.sort_cells();
+    double ma, mv;
+    rates(ma, mv);
+    const StepInfo si = pick_dt(ma, mv);
+    move_boundaries(t, si.dt);
+    const bool euler = ++verlet_count_ >= s_.params.verlet_steps;
+    if (euler) verlet_count_ = 0;
+    const StateArrays<Real> a = b_.arrays();
+    b_.for_each(a.n, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
+    check();
+    return si;
+  }
+
+  StepInfo step_symplectic(double t) {
+    b_.sort_cells();
+    StateArrays<Real> a = b_.arrays();
+    b_.for_each(a.n, SaveStartBody<Real>{a});
+    double ma, mv;
+    rates(ma, mv);
+    StepInfo si{dt_pre_, last_limit_};
+    if (s_.params.dt_fixed > 0) si = {s_.params.dt_fixed, kDtFixed};
+    move_boundaries(t, si.dt);
+    b_.for_each(a.n, SymplecticPredictBody<Real>{a, si.dt, p_.eos.rho0});
+    // Re-sort so the corrector sees exact neighbour lists at the predicted positions.
+    b_.sort_cells();
+    rates(ma, mv);
+    a = b_.arrays();
+    b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
+    check();
+    const StepInfo next = pick_dt(ma, mv);
+    dt_pre_ = next.dt;
+    last_limit_ = next.limit;
+    return si;
+  }
+
+  const SimSetup& s_;
+  Backend& b_;
+  MotionSet motion_;
+  SphParams<Real> p_;
+  double max_nu_;
+  double dt_pre_;
+  int last_limit_ = kDtCourant;
+  int verlet_count_ = 0;
+  EngineCounters c_;
+};
+
+}  // namespace fsph

@@ -1,0 +1,196 @@
+// OpenMP engine: owns the particle arrays in host memory, sorts them into cells and runs the
+// shared loop bodies (solver/step_bodies.h) in parallel loops. No formula lives here.
+#include "cpu_engine.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <fstream>
+#include <vector>
+
+#include "neighbours/cell_grid_setup.h"
+#include "solver/snapshot_fields.h"
+#include "solver/stepper.h"
+
+namespace fsph {
+namespace {
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+template <class T> void gather(std::vector<T>& v, const std::vector<unsigned>& perm, std::vector<T>& tmp) {
+  if (v.empty()) return;
+  tmp.resize(perm.size());
+  const long n = long(perm.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) tmp[i] = v[perm[i]];
+  v.swap(tmp);
+}
+
+template <class T> T* ptr(std::vector<T>& v) { return v.empty() ? nullptr : v.data(); }
+
+template <class Real> class CpuEngine final : public Engine {
+ public:
+  CpuEngine(const SimSetup& s, const EngineOptions& o) : s_(s), stepper_(s_, *this) {
+    if (o.threads > 0) omp_set_num_threads(o.threads);
+    grid_ = make_cell_grid(s.domain, s.h, s.dim);
+    const std::size_t n = s.pos.size();
+    pos_ = s.pos;
+    vel_.resize(n);
+    rho_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      vel_[i] = vcast<Real>(s.vel[i]);
+      rho_[i] = Real(s.rho[i]);
+    }
+    kind_ = s.kind;
+    mk_ = s.mk;
+    idp_ = s.idp;
+    excl_.assign(n, kKeep);
+    if (stepper_.symplectic()) {
+      pospre_.resize(n);
+      velpre_.resize(n);
+      rhopre_.resize(n);
+    } else {
+      velm1_ = vel_;
+      rhom1_ = rho_;
+    }
+    resize_rates(n);
+    nfluid_ = s.count(kKindFluid);
+  }
+
+  // --- Engine ---
+  std::string name() const override { return "cpu"; }
+  std::string device() const override { return cpu_model() + " (" + std::to_string(omp_get_max_threads()) + " threads)"; }
+  std::size_t active_particles() const override { return pos_.size(); }
+  std::size_t fluid_particles() const override { return nfluid_ - pending_excluded(); }
+  StepInfo step(double t) override { return stepper_.step(t); }
+  EngineCounters counters() const override {
+    EngineCounters c = stepper_.dt_counters();
+    c.excluded_domain = excluded_[kOutOfDomain];
+    c.excluded_rho = excluded_[kRhoOutOfRange];
+    c.excluded_nonfinite = excluded_[kNotFinite];
+    for (std::size_t i = 0; i < excl_.size(); ++i)  // flagged this step, removed at the next sort
+      if (excl_[i] != kKeep) {
+        c.excluded_domain += excl_[i] == kOutOfDomain;
+        c.excluded_rho += excl_[i] == kRhoOutOfRange;
+        c.excluded_nonfinite += excl_[i] == kNotFinite;
+      }
+    return c;
+  }
+  double bytes_per_particle() const override {
+    const double n = double(std::max<std::size_t>(1, pos_.size()));
+    double b = 0;
+    b += bytes(pos_) + bytes(vel_) + bytes(rho_) + bytes(press_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
+    b += bytes(velm1_) + bytes(rhom1_) + bytes(pospre_) + bytes(velpre_) + bytes(rhopre_);
+    b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(ace2_) + bytes(key_) + bytes(perm_);
+    b += bytes(cell_begin_) + bytes(cell_end_);
+    return b / n;
+  }
+  Snapshot snapshot(double t, std::uint64_t step) const override {
+    return build_snapshot(t, step, pos_.size(), pos_.data(), vel_.data(), rho_.data(), mk_.data(), kind_.data(),
+                          idp_.data(), excl_.data(), stepper_.params().eos);
+  }
+
+  // --- Backend for Stepper ---
+  StateArrays<Real> arrays() {
+    return {unsigned(pos_.size()), ptr(pos_), ptr(vel_), ptr(rho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
+            ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(pospre_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
+            ptr(viscdt_), ptr(ace2_)};
+  }
+  CellGrid grid() const { return grid_; }
+  const unsigned* cell_begin() const { return cell_begin_.data(); }
+  const unsigned* cell_end() const { return cell_end_.data(); }
+  template <class F> void for_each(unsigned n, const F& body) {
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < long(n); ++i) body(unsigned(i));
+  }
+  double max_of(const Real* x, unsigned n) {
+    double m = 0;
+#pragma omp parallel for schedule(static) reduction(max : m)
+    for (long i = 0; i < long(n); ++i)
+      if (double(x[i]) > m) m = double(x[i]);
+    return m;
+  }
+  // Counting sort by cell (stable), dropping excluded particles; rebuilds the cell ranges.
+  void sort_cells() {
+    const std::size_t n = pos_.size();
+    const unsigned nc = grid_.ncells();
+    key_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < long(n); ++i) key_[i] = excl_[i] == kKeep ? grid_.cell_of(pos_[i]) : nc;
+    cell_begin_.assign(nc + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      ++cell_begin_[key_[i]];
+      if (excl_[i] != kKeep) {
+        ++excluded_[excl_[i]];
+        --nfluid_;
+      }
+    }
+    unsigned acc = 0;
+    for (unsigned c = 0; c <= nc; ++c) {
+      const unsigned k = cell_begin_[c];
+      cell_begin_[c] = acc;
+      acc += k;
+    }
+    const unsigned nkeep = cell_begin_[nc];
+    perm_.resize(n);
+    cell_end_ = cell_begin_;  // insertion cursor; ends as the end of each cell
+    for (std::size_t i = 0; i < n; ++i) perm_[cell_end_[key_[i]]++] = unsigned(i);
+    perm_.resize(nkeep);
+    gather(pos_, perm_, tmp_pos_);
+    gather(vel_, perm_, tmp_vel_);
+    gather(rho_, perm_, tmp_real_);
+    gather(kind_, perm_, tmp_u8_);
+    gather(mk_, perm_, tmp_u16_);
+    gather(idp_, perm_, tmp_u32_);
+    gather(excl_, perm_, tmp_u8_);
+    gather(velm1_, perm_, tmp_vel_);
+    gather(rhom1_, perm_, tmp_real_);
+    // Symplectic start-of-step arrays are (re)filled after the first sort of a step, but the
+    // second sort (before the corrector) must carry them along.
+    gather(pospre_, perm_, tmp_pos_);
+    gather(velpre_, perm_, tmp_vel_);
+    gather(rhopre_, perm_, tmp_real_);
+    resize_rates(nkeep);
+  }
+
+ private:
+  template <class T> static double bytes(const std::vector<T>& v) { return double(v.capacity() * sizeof(T)); }
+  std::size_t pending_excluded() const {
+    return std::size_t(std::count_if(excl_.begin(), excl_.end(), [](std::uint8_t e) { return e != kKeep; }));
+  }
+  void resize_rates(std::size_t n) {
+    press_.resize(n);
+    ace_.resize(n);
+    arho_.resize(n);
+    viscdt_.resize(n);
+    ace2_.resize(n);
+  }
+
+  SimSetup s_;
+  Stepper<Real, CpuEngine> stepper_;
+  CellGrid grid_{};
+  std::size_t nfluid_ = 0;
+  std::uint64_t excluded_[4] = {};
+  std::vector<Vec3d> pos_, pospre_, tmp_pos_;
+  std::vector<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_;
+  std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_;
+  std::vector<std::uint8_t> kind_, excl_, tmp_u8_;
+  std::vector<std::uint16_t> mk_, tmp_u16_;
+  std::vector<std::uint32_t> idp_, tmp_u32_;
+  std::vector<unsigned> key_, perm_, cell_begin_, cell_end_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> make_cpu_engine(const SimSetup& setup, const EngineOptions& opt) {
+  if (opt.double_precision) return std::make_unique<CpuEngine<double>>(setup, opt);
+  return std::make_unique<CpuEngine<float>>(setup, opt);
+}
+
+}  // namespace fsph

@@ -1,0 +1,12 @@
+# The GPU engine is optional: without nvcc, fsph_gpu_entry reports that it was not built.
+if(FIBERSPH_HAVE_CUDA)
+  file(GLOB GPU_CU CONFIGURE_DEPENDS *.cu)
+else()
+  set(GPU_CU "")
+endif()
+add_library(fsph_gpu_entry STATIC gpu_entry.cpp ${GPU_CU})
+target_link_libraries(fsph_gpu_entry PUBLIC fsph_common)
+target_include_directories(fsph_gpu_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(FIBERSPH_HAVE_CUDA)
+  target_compile_definitions(fsph_gpu_entry PRIVATE FIBERSPH_HAVE_CUDA=1)
+endif()

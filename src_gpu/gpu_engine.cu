@@ -1,0 +1,287 @@
+// CUDA engine: owns the particle arrays in device memory, sorts them into cells with CUB and
+// launches the shared loop bodies (solver/step_bodies.h) as kernels. No formula lives here:
+// the Stepper, the bodies and the physics are the very code the CPU engine runs.
+#include <cub/device/device_radix_sort.cuh>
+#include <cub/device/device_reduce.cuh>
+
+#include "core/error.h"
+#include "device_buffer.cuh"
+#include "gpu_entry.h"
+#include "neighbours/cell_grid_setup.h"
+#include "solver/snapshot_fields.h"
+#include "solver/stepper.h"
+
+namespace fsph {
+namespace {
+
+constexpr unsigned kBlock = 256;
+inline unsigned blocks_for(unsigned n) { return (n + kBlock - 1) / kBlock; }
+
+template <class F> __global__ void for_each_kernel(unsigned n, F body) {
+  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) body(i);
+}
+
+template <class T> __global__ void gather_kernel(unsigned n, const unsigned* perm, const T* src, T* dst) {
+  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) dst[i] = src[perm[i]];
+}
+
+// Cell key per particle (excluded ones sort past the last cell) and counts of exclusions.
+__global__ void cell_keys_kernel(unsigned n, CellGrid g, const Vec3d* pos, const std::uint8_t* excl, unsigned* key,
+                                 unsigned* idx, unsigned long long* counts) {
+  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  idx[i] = i;
+  if (excl[i] != kKeep) {
+    key[i] = g.ncells();
+    atomicAdd(&counts[excl[i]], 1ULL);
+  } else {
+    key[i] = g.cell_of(pos[i]);
+  }
+}
+
+__global__ void cell_ranges_kernel(unsigned n, const unsigned* key, unsigned* begin, unsigned* end) {
+  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const unsigned k = key[i];
+  if (i == 0 || key[i - 1] != k) begin[k] = i;
+  if (i + 1 == n || key[i + 1] != k) end[k] = i + 1;
+}
+
+int end_bit_for(unsigned max_key) {
+  int b = 1;
+  while (b < 32 && (max_key >> b) != 0) ++b;
+  return b;
+}
+
+template <class Real> class GpuEngine final : public Engine {
+ public:
+  GpuEngine(const SimSetup& s, const EngineOptions& o) : s_(s), stepper_(s_, *this) {
+    int count = 0;
+    FSPH_CUDA(cudaGetDeviceCount(&count));
+    if (o.gpu_id < 0 || o.gpu_id >= count)
+      throw RunError("GPU " + std::to_string(o.gpu_id) + " does not exist (" + std::to_string(count) + " found)");
+    FSPH_CUDA(cudaSetDevice(o.gpu_id));
+    cudaDeviceProp prop{};
+    FSPH_CUDA(cudaGetDeviceProperties(&prop, o.gpu_id));
+    device_ = std::string(prop.name) + ", " + std::to_string(prop.totalGlobalMem >> 20) + " MiB, sm_" +
+              std::to_string(prop.major) + std::to_string(prop.minor);
+    grid_ = make_cell_grid(s.domain, s.h, s.dim);
+    const std::size_t n = s.pos.size();
+    std::vector<Vec3<Real>> vel(n);
+    std::vector<Real> rho(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      vel[i] = vcast<Real>(s.vel[i]);
+      rho[i] = Real(s.rho[i]);
+    }
+    pos_.upload(s.pos);
+    vel_.upload(vel);
+    rho_.upload(rho);
+    kind_.upload(s.kind);
+    mk_.upload(s.mk);
+    idp_.upload(s.idp);
+    excl_.upload(std::vector<std::uint8_t>(n, kKeep));
+    if (stepper_.symplectic()) {
+      pospre_.resize(n);
+      velpre_.resize(n);
+      rhopre_.resize(n);
+    } else {
+      velm1_.upload(vel);
+      rhom1_.upload(rho);
+    }
+    resize_rates(n);
+    counts_d_.upload(std::vector<unsigned long long>(4, 0));
+    max_d_.resize(1);
+    nfluid_ = s.count(kKindFluid);
+    n_ = unsigned(n);
+  }
+
+  // --- Engine ---
+  std::string name() const override { return "gpu"; }
+  std::string device() const override { return device_; }
+  std::size_t active_particles() const override { return n_; }
+  std::size_t fluid_particles() const override { return nfluid_ - pending_excluded(); }
+  StepInfo step(double t) override { return stepper_.step(t); }
+  EngineCounters counters() const override {
+    EngineCounters c = stepper_.dt_counters();
+    c.excluded_domain = excluded_[kOutOfDomain];
+    c.excluded_rho = excluded_[kRhoOutOfRange];
+    c.excluded_nonfinite = excluded_[kNotFinite];
+    c.excluded_domain += pending_[kOutOfDomain];
+    c.excluded_rho += pending_[kRhoOutOfRange];
+    c.excluded_nonfinite += pending_[kNotFinite];
+    return c;
+  }
+  double bytes_per_particle() const override {
+    double b = pos_.bytes() + vel_.bytes() + rho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
+               excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pospre_.bytes() + velpre_.bytes() + rhopre_.bytes() +
+               ace_.bytes() + arho_.bytes() + viscdt_.bytes() + ace2_.bytes() + key_.bytes() + key_alt_.bytes() +
+               idx_.bytes() + idx_alt_.bytes() + cell_begin_.bytes() + cell_end_.bytes() + tmp_pos_.bytes() +
+               tmp_vel_.bytes() + tmp_real_.bytes() + tmp_u8_.bytes() + tmp_u16_.bytes() + tmp_u32_.bytes() +
+               cub_tmp_.bytes();
+    return b / double(std::max(1u, n_));
+  }
+  Snapshot snapshot(double t, std::uint64_t step) const override {
+    const auto pos = pos_.download();
+    const auto vel = vel_.download();
+    const auto rho = rho_.download();
+    const auto mk = mk_.download();
+    const auto kind = kind_.download();
+    const auto idp = idp_.download();
+    const auto excl = excl_.download();
+    return build_snapshot(t, step, n_, pos.data(), vel.data(), rho.data(), mk.data(), kind.data(), idp.data(),
+                          excl.data(), stepper_.params().eos);
+  }
+
+  // --- Backend for Stepper ---
+  StateArrays<Real> arrays() {
+    return {n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
+            excl_.data(), velm1_.data(), rhom1_.data(), pospre_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
+            arho_.data(), viscdt_.data(), ace2_.data()};
+  }
+  CellGrid grid() const { return grid_; }
+  const unsigned* cell_begin() const { return cell_begin_.data(); }
+  const unsigned* cell_end() const { return cell_end_.data(); }
+  template <class F> void for_each(unsigned n, const F& body) {
+    if (n == 0) return;
+    for_each_kernel<<<blocks_for(n), kBlock>>>(n, body);
+    FSPH_CUDA_LAUNCH();
+    pending_valid_ = false;
+  }
+  double max_of(const Real* x, unsigned n) {
+    if (n == 0) return 0;
+    std::size_t bytes = 0;
+    FSPH_CUDA(cub::DeviceReduce::Max(nullptr, bytes, x, max_d_.data(), int(n)));
+    cub_tmp_.resize(bytes);
+    FSPH_CUDA(cub::DeviceReduce::Max(cub_tmp_.data(), bytes, x, max_d_.data(), int(n)));
+    Real m = 0;
+    FSPH_CUDA(cudaMemcpy(&m, max_d_.data(), sizeof(Real), cudaMemcpyDeviceToHost));
+    return m > Real(0) ? double(m) : 0.0;
+  }
+  void sort_cells() {
+    const unsigned n = n_, nc = grid_.ncells();
+    key_.resize(n);
+    key_alt_.resize(n);
+    idx_.resize(n);
+    idx_alt_.resize(n);
+    FSPH_CUDA(cudaMemset(counts_d_.data(), 0, 4 * sizeof(unsigned long long)));
+    if (n) {
+      cell_keys_kernel<<<blocks_for(n), kBlock>>>(n, grid_, pos_.data(), excl_.data(), key_.data(), idx_.data(),
+                                                   counts_d_.data());
+      FSPH_CUDA_LAUNCH();
+      std::size_t bytes = 0;
+      const int end_bit = end_bit_for(nc);
+      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, key_.data(), key_alt_.data(), idx_.data(),
+                                                idx_alt_.data(), int(n), 0, end_bit));
+      cub_tmp_.resize(bytes);
+      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(cub_tmp_.data(), bytes, key_.data(), key_alt_.data(), idx_.data(),
+                                                idx_alt_.data(), int(n), 0, end_bit));
+    }
+    cell_begin_.resize(nc + 1);
+    cell_end_.resize(nc + 1);
+    FSPH_CUDA(cudaMemset(cell_begin_.data(), 0, (nc + 1) * sizeof(unsigned)));
+    FSPH_CUDA(cudaMemset(cell_end_.data(), 0, (nc + 1) * sizeof(unsigned)));
+    if (n) {
+      cell_ranges_kernel<<<blocks_for(n), kBlock>>>(n, key_alt_.data(), cell_begin_.data(), cell_end_.data());
+      FSPH_CUDA_LAUNCH();
+    }
+    unsigned long long counts[4];
+    FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
+    unsigned removed = 0;
+    for (int r = 1; r < 4; ++r) {
+      excluded_[r] += counts[r];
+      removed += unsigned(counts[r]);
+    }
+    nfluid_ -= removed;
+    const unsigned nkeep = n - removed;
+    const unsigned* perm = idx_alt_.data();
+    gather(pos_, perm, nkeep, tmp_pos_);
+    gather(vel_, perm, nkeep, tmp_vel_);
+    gather(rho_, perm, nkeep, tmp_real_);
+    gather(kind_, perm, nkeep, tmp_u8_);
+    gather(mk_, perm, nkeep, tmp_u16_);
+    gather(idp_, perm, nkeep, tmp_u32_);
+    gather(excl_, perm, nkeep, tmp_u8_);
+    gather(velm1_, perm, nkeep, tmp_vel_);
+    gather(rhom1_, perm, nkeep, tmp_real_);
+    gather(pospre_, perm, nkeep, tmp_pos_);
+    gather(velpre_, perm, nkeep, tmp_vel_);
+    gather(rhopre_, perm, nkeep, tmp_real_);
+    n_ = nkeep;
+    resize_rates(nkeep);
+    for (auto& p : pending_) p = 0;
+    pending_valid_ = true;
+  }
+
+ private:
+  template <class T> void gather(DeviceBuffer<T>& v, const unsigned* perm, unsigned n, DeviceBuffer<T>& tmp) {
+    if (v.empty()) return;
+    tmp.resize(n);
+    if (n) {
+      gather_kernel<<<blocks_for(n), kBlock>>>(n, perm, v.data(), tmp.data());
+      FSPH_CUDA_LAUNCH();
+    }
+    v.swap(tmp);
+  }
+  // Particles flagged in the last step and not yet removed by a sort.
+  std::size_t pending_excluded() const {
+    refresh_pending();
+    return std::size_t(pending_[1] + pending_[2] + pending_[3]);
+  }
+  void refresh_pending() const {
+    if (pending_valid_) return;
+    const auto e = excl_.download();
+    for (auto& p : pending_) p = 0;
+    for (unsigned i = 0; i < n_; ++i) ++pending_[e[i]];
+    pending_[0] = 0;
+    pending_valid_ = true;
+  }
+  void resize_rates(std::size_t n) {
+    press_.resize(n);
+    ace_.resize(n);
+    arho_.resize(n);
+    viscdt_.resize(n);
+    ace2_.resize(n);
+  }
+
+  SimSetup s_;
+  Stepper<Real, GpuEngine> stepper_;
+  std::string device_;
+  CellGrid grid_{};
+  unsigned n_ = 0;
+  std::size_t nfluid_ = 0;
+  std::uint64_t excluded_[4] = {};
+  mutable std::uint64_t pending_[4] = {};
+  mutable bool pending_valid_ = true;
+  DeviceBuffer<Vec3d> pos_, pospre_, tmp_pos_;
+  DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_;
+  DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, max_d_;
+  DeviceBuffer<std::uint8_t> kind_, excl_, tmp_u8_, cub_tmp_;
+  DeviceBuffer<std::uint16_t> mk_, tmp_u16_;
+  DeviceBuffer<std::uint32_t> idp_, tmp_u32_;
+  DeviceBuffer<unsigned> key_, key_alt_, idx_, idx_alt_, cell_begin_, cell_end_;
+  DeviceBuffer<unsigned long long> counts_d_;
+};
+
+}  // namespace
+
+bool gpu_engine_built() { return true; }
+
+int gpu_device_count() {
+  int n = 0;
+  if (cudaGetDeviceCount(&n) != cudaSuccess) {
+    cudaGetLastError();  // clear the sticky "no driver / no device" error
+    return 0;
+  }
+  return n;
+}
+
+std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
+  if (gpu_device_count() == 0)
+    throw RunError("no CUDA GPU is available on this machine (the GPU engine is built); run with -cpu");
+  if (opt.double_precision) return std::make_unique<GpuEngine<double>>(setup, opt);
+  return std::make_unique<GpuEngine<float>>(setup, opt);
+}
+
+}  // namespace fsph

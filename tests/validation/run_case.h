@@ -1,0 +1,39 @@
+// Runs a case in-process on the CPU engine into a fresh folder and returns its snapshots.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "case/case_reader.h"
+#include "case/particle_generator.h"
+#include "cpu_engine.h"
+#include "io/snapshot.h"
+#include "solver/driver.h"
+
+namespace fsph::test {
+
+struct CaseRun {
+  SimSetup setup;
+  RunOutcome outcome;
+  std::vector<Snapshot> snaps;
+};
+
+inline CaseRun run_case(const std::string& case_rel, const RunOverrides& ov, const std::string& tag,
+                        bool double_precision = true) {
+  const std::string file = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel;
+  const std::string out = (std::filesystem::temp_directory_path() / ("fibersph_valid_" + tag)).string();
+  std::filesystem::remove_all(out);
+  const CaseDef c = read_case(file);
+  const GeneratedParticles g = generate_particles(c, ov.dp);
+  CaseRun r;
+  r.setup = make_setup(c, g, ov);
+  EngineOptions eo;
+  eo.double_precision = double_precision;
+  auto e = make_cpu_engine(r.setup, eo);
+  RunContext ctx{out, double_precision ? "double" : "single", 0, true};
+  r.outcome = run_simulation(r.setup, *e, ctx);
+  for (const auto& f : list_snapshots(out)) r.snaps.push_back(read_snapshot(f));
+  return r;
+}
+
+}  // namespace fsph::test

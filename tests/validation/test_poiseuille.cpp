@@ -1,0 +1,46 @@
+// Newtonian plane Poiseuille flow against the series solution (Morris, Fox & Zhu 1997).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "run_case.h"
+
+using namespace fsph;
+
+namespace {
+// Start-up flow between plates at z = 0 and z = L, body force F along x, from rest.
+double poiseuille_series(double z, double t, double F, double nu, double L) {
+  double u = F / (2 * nu) * z * (L - z);
+  for (int n = 0; n < 200; ++n) {
+    const double k = 2 * n + 1;
+    u -= 4 * F * L * L / (nu * std::pow(kPi, 3) * k * k * k) * std::sin(kPi * z * k / L) *
+         std::exp(-k * k * kPi * kPi * nu * t / (L * L));
+  }
+  return u;
+}
+}  // namespace
+
+TEST(Validation, PoiseuilleMatchesSeriesSolution) {
+  const test::CaseRun r = test::run_case("poiseuille2d_Def.xml", {}, "poiseuille");
+  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
+  const double F = 1e-4, nu = 1e-6, L = 1e-3, umax = F * L * L / (8 * nu);
+  ASSERT_GE(r.snaps.size(), 5u);
+  for (const Snapshot& s : r.snaps) {
+    if (s.time < 0.02) continue;
+    const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
+    double sum2 = 0, worst = 0, vz = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < s.np; ++i) {
+      if (kind->get(i) != 2) continue;
+      const double err = vel->get(i, 0) - poiseuille_series(pos->get(i, 2), s.time, F, nu, L);
+      sum2 += err * err;
+      worst = std::max(worst, std::abs(err));
+      vz = std::max(vz, std::abs(vel->get(i, 2)));
+      ++n;
+    }
+    const double rms = std::sqrt(sum2 / n) / umax;
+    std::printf("poiseuille t=%.4f s: rms error %.3f %% of peak, max %.3f %%\n", s.time, 100 * rms, 100 * worst / umax);
+    EXPECT_LT(rms, 0.01) << "at t=" << s.time;
+    EXPECT_LT(vz, 0.01 * umax) << "cross-flow velocity at t=" << s.time;
+  }
+}

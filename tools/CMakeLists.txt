@@ -1,0 +1,22 @@
+# Post-processing tools: fibersph-vtk converts snapshots to VTK PolyData and/or CSV.
+add_executable(fibersph-vtk fibersph_vtk_main.cpp csv_writer.cpp series_writer.cpp)
+target_link_libraries(fibersph-vtk PRIVATE fsph_common)
+
+set(FIBERSPH_HAVE_VTK OFF)
+if(FIBERSPH_WITH_VTK)
+  # CommonMisc: vtkErrorCode, for messages naming the failure.
+  find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
+  if(VTK_FOUND)
+    set(FIBERSPH_HAVE_VTK ON)
+  endif()
+endif()
+message(STATUS "FiberSPH fibersph-vtk VTK output: ${FIBERSPH_HAVE_VTK}")
+
+if(FIBERSPH_HAVE_VTK)
+  # Only vtk_writer.cpp sees VTK headers: they are slow to compile.
+  target_sources(fibersph-vtk PRIVATE vtk_writer.cpp)
+  target_link_libraries(fibersph-vtk PRIVATE ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS fibersph-vtk MODULES ${VTK_LIBRARIES})
+else()
+  target_sources(fibersph-vtk PRIVATE vtk_writer_none.cpp)
+endif()
