@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# On the device machine: CPU/GPU parity for every case in xml_cases/, then GPU timings of the
+# 3-D dam break at about 0.2, 1, 4 and 16 M particles. Needs the binaries in .devbin/ (built
+# here with bench/prepare_device.sh). Prints a short table; full logs go to $OUT.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+BIN=.devbin
+export LD_LIBRARY_PATH="$PWD/$BIN/lib:${LD_LIBRARY_PATH:-}"
+OUT=${OUT:-/tmp/fsph_out}
+W=/tmp/fsph_work
+mkdir -p "$OUT" "$W"
+STEPS=${PARITY_STEPS:-300}
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
+echo "== parity ($STEPS steps)"
+status=0
+: > "$OUT/parity.csv"
+for c in xml_cases/*_Def.xml; do
+  name=$(basename "$c" _Def.xml)
+  for e in cpu gpu; do
+    for p in single double; do
+      $BIN/fibersph "$c" "$W/$name/${e}_$p" -$e --precision $p --max-steps "$STEPS" --tout 1e9 --quiet \
+        > "$W/$name.${e}_$p.log" 2>&1 || { echo "$name $e $p failed:"; tail -3 "$W/$name.${e}_$p.log"; status=1; }
+    done
+  done
+  python3 bench/parity.py "$name" "$W/$name/cpu_single" "$W/$name/cpu_double" "$W/$name/gpu_single" \
+    "$W/$name/gpu_double" | tee -a "$OUT/parity.csv" || status=1
+done
+echo "== timings: 3-D dam break, ${TIME_STEPS:-200} steps"
+echo "dp,particles,precision,ns_per_particle_step,bytes_per_particle,step_seconds" | tee "$OUT/timings.csv"
+for dp in ${TIME_DPS:-0.0075 0.0045 0.0028 0.00175}; do
+  for p in single ${TIME_DOUBLE:+double}; do
+    d="$W/bench_$dp_$p"
+    rm -rf "$d"
+    if $BIN/fibersph xml_cases/dambreak3d_Def.xml "$d" -gpu --precision $p --dp $dp --max-steps "${TIME_STEPS:-200}" \
+         --tout 1e9 --quiet > "$W/bench_$dp.$p.log" 2>&1; then
+      python3 - "$d/run.json" "$dp" "$p" <<'PY' | tee -a "$OUT/timings.csv"
+import json, sys
+j = json.load(open(sys.argv[1]))
+print(f"{sys.argv[2]},{j['particles']['total']},{sys.argv[3]},{j['ns_per_particle_step']:.2f},{j['bytes_per_particle']:.0f},{j['step_seconds']:.2f}")
+PY
+    else
+      echo "$dp,failed,$p"; tail -3 "$W/bench_$dp.$p.log"; status=1
+    fi
+    rm -rf "$d"
+  done
+done
+cp "$W"/*.log "$OUT"/ 2>/dev/null | true
+exit $status
