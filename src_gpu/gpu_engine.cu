@@ -104,6 +104,7 @@ template <class Real> class GpuEngine final : public Engine {
   std::size_t fluid_particles() const override { return nfluid_ - pending_excluded(); }
   StepInfo step(double t) override { return stepper_.step(t); }
   EngineCounters counters() const override {
+    refresh_pending();
     EngineCounters c = stepper_.dt_counters();
     c.excluded_domain = excluded_[kOutOfDomain];
     c.excluded_rho = excluded_[kRhoOutOfRange];
