@@ -41,12 +41,18 @@ __global__ void cell_keys_kernel(unsigned n, CellGrid g, const Vec3d* pos, const
   }
 }
 
-__global__ void cell_ranges_kernel(unsigned n, const unsigned* key, unsigned* begin, unsigned* end) {
-  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  const unsigned k = key[i];
-  if (i == 0 || key[i - 1] != k) begin[k] = i;
-  if (i + 1 == n || key[i + 1] != k) end[k] = i + 1;
+// Start of every cell in the sorted keys (lower bound), for c = 0 .. ncells + 1: empty cells get
+// the start of the next one, so a run of neighbouring cells is one contiguous range, as on the CPU.
+__global__ void cell_starts_kernel(unsigned ncells_plus2, unsigned n, const unsigned* key, unsigned* start) {
+  const unsigned c = blockIdx.x * blockDim.x + threadIdx.x;
+  if (c >= ncells_plus2) return;
+  unsigned lo = 0, hi = n;
+  while (lo < hi) {
+    const unsigned mid = (lo + hi) / 2;
+    if (key[mid] < c) lo = mid + 1;
+    else hi = mid;
+  }
+  start[c] = lo;
 }
 
 int end_bit_for(unsigned max_key) {
@@ -118,7 +124,7 @@ template <class Real> class GpuEngine final : public Engine {
     double b = pos_.bytes() + vel_.bytes() + rho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
                excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pospre_.bytes() + velpre_.bytes() + rhopre_.bytes() +
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + ace2_.bytes() + key_.bytes() + key_alt_.bytes() +
-               idx_.bytes() + idx_alt_.bytes() + cell_begin_.bytes() + cell_end_.bytes() + tmp_pos_.bytes() +
+               idx_.bytes() + idx_alt_.bytes() + cell_begin_.bytes() + tmp_pos_.bytes() +
                tmp_vel_.bytes() + tmp_real_.bytes() + tmp_u8_.bytes() + tmp_u16_.bytes() + tmp_u32_.bytes() +
                cub_tmp_.bytes();
     return b / double(std::max(1u, n_));
@@ -143,7 +149,7 @@ template <class Real> class GpuEngine final : public Engine {
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
-  const unsigned* cell_end() const { return cell_end_.data(); }
+  const unsigned* cell_end() const { return cell_begin_.data() + 1; }
   template <class F> void for_each(unsigned n, const F& body) {
     if (n == 0) return;
     for_each_kernel<<<blocks_for(n), kBlock>>>(n, body);
@@ -179,14 +185,9 @@ template <class Real> class GpuEngine final : public Engine {
       FSPH_CUDA(cub::DeviceRadixSort::SortPairs(cub_tmp_.data(), bytes, key_.data(), key_alt_.data(), idx_.data(),
                                                 idx_alt_.data(), int(n), 0, end_bit));
     }
-    cell_begin_.resize(nc + 1);
-    cell_end_.resize(nc + 1);
-    FSPH_CUDA(cudaMemset(cell_begin_.data(), 0, (nc + 1) * sizeof(unsigned)));
-    FSPH_CUDA(cudaMemset(cell_end_.data(), 0, (nc + 1) * sizeof(unsigned)));
-    if (n) {
-      cell_ranges_kernel<<<blocks_for(n), kBlock>>>(n, key_alt_.data(), cell_begin_.data(), cell_end_.data());
-      FSPH_CUDA_LAUNCH();
-    }
+    cell_begin_.resize(nc + 2);  // cell c spans [start[c], start[c + 1])
+    cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key_alt_.data(), cell_begin_.data());
+    FSPH_CUDA_LAUNCH();
     unsigned long long counts[4];
     FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
     unsigned removed = 0;
@@ -261,7 +262,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<std::uint8_t> kind_, excl_, tmp_u8_, cub_tmp_;
   DeviceBuffer<std::uint16_t> mk_, tmp_u16_;
   DeviceBuffer<std::uint32_t> idp_, tmp_u32_;
-  DeviceBuffer<unsigned> key_, key_alt_, idx_, idx_alt_, cell_begin_, cell_end_;
+  DeviceBuffer<unsigned> key_, key_alt_, idx_, idx_alt_, cell_begin_;
   DeviceBuffer<unsigned long long> counts_d_;
 };
 

@@ -53,12 +53,21 @@ FIBERSPH_INL void for_each_neighbour(const CellGrid& g, const unsigned* cell_beg
         sy = cy < 0 ? -g.period[1] : g.period[1];
         cy = cy < 0 ? cy + g.n[1] : cy - g.n[1];
       }
-      // The x-row of three cells is contiguous in memory unless it wraps.
+      // The row of cells along x is one contiguous range of the sorted arrays, unless it wraps.
+      const int xlo = c0[0] + lo[0], xhi = c0[0] + hi[0];
+      if (!g.periodic[0] || (xlo >= 0 && xhi < g.n[0])) {
+        const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
+        const unsigned e = cell_end[g.index(a1, cy, cz)];
+        for (unsigned j = cell_begin[g.index(a0, cy, cz)]; j < e; ++j) {
+          const Vec3d d{pi.x - pos[j].x, pi.y - (pos[j].y + sy), pi.z - (pos[j].z + sz)};
+          f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
+        }
+        continue;
+      }
       for (int dx = lo[0]; dx <= hi[0]; ++dx) {
         int cx = c0[0] + dx;
         double sx = 0;
         if (cx < 0 || cx >= g.n[0]) {
-          if (!g.periodic[0]) continue;
           sx = cx < 0 ? -g.period[0] : g.period[0];
           cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
         }
