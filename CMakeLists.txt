@@ -57,3 +57,4 @@ add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)
+include(cmake/orient_tool.cmake)

@@ -59,6 +59,9 @@ template <class Real> class CpuEngine final : public Engine {
       velm1_ = vel_;
       rhom1_ = rho_;
     }
+    nn_ = s.visco_kind == kViscoNnLaminar || s.visco_kind == kViscoNnStress;
+    stress_ = s.visco_kind == kViscoNnStress;
+    shifting_ = s.params.shifting != 0;
     resize_rates(n);
     nfluid_ = s.count(kKindFluid);
   }
@@ -88,19 +91,20 @@ template <class Real> class CpuEngine final : public Engine {
     b += bytes(pos_) + bytes(vel_) + bytes(rho_) + bytes(press_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
     b += bytes(velm1_) + bytes(rhom1_) + bytes(pospre_) + bytes(velpre_) + bytes(rhopre_);
     b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(ace2_) + bytes(key_) + bytes(perm_);
+    b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
     b += bytes(cell_begin_) + bytes(cell_end_);
     return b / n;
   }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     return build_snapshot(t, step, pos_.size(), pos_.data(), vel_.data(), rho_.data(), mk_.data(), kind_.data(),
-                          idp_.data(), excl_.data(), stepper_.params().eos);
+                          idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr);
   }
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
     return {unsigned(pos_.size()), ptr(pos_), ptr(vel_), ptr(rho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
             ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(pospre_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
-            ptr(viscdt_), ptr(ace2_)};
+            ptr(viscdt_), ptr(ace2_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -170,16 +174,26 @@ template <class Real> class CpuEngine final : public Engine {
     arho_.resize(n);
     viscdt_.resize(n);
     ace2_.resize(n);
+    if (nn_) {  // recomputed by every interaction pass: resized, never gathered
+      visc_.resize(n);
+      nu_.resize(n);
+      if (stress_) tau_.resize(6 * n);
+    }
+    if (shifting_) {
+      gradc_.resize(n);
+      divr_.resize(n);
+    }
   }
 
   SimSetup s_;
   Stepper<Real, CpuEngine> stepper_;
   CellGrid grid_{};
   std::size_t nfluid_ = 0;
+  bool nn_ = false, stress_ = false, shifting_ = false;
   std::uint64_t excluded_[4] = {};
   std::vector<Vec3d> pos_, pospre_, tmp_pos_;
-  std::vector<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_;
-  std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_;
+  std::vector<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_, gradc_;
+  std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, visc_, nu_, tau_, divr_;
   std::vector<std::uint8_t> kind_, excl_, tmp_u8_;
   std::vector<std::uint16_t> mk_, tmp_u16_;
   std::vector<std::uint32_t> idp_, tmp_u32_;

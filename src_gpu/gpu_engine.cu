@@ -96,6 +96,9 @@ template <class Real> class GpuEngine final : public Engine {
       velm1_.upload(vel);
       rhom1_.upload(rho);
     }
+    nn_ = s.visco_kind == kViscoNnLaminar || s.visco_kind == kViscoNnStress;
+    stress_ = s.visco_kind == kViscoNnStress;
+    shifting_ = s.params.shifting != 0;
     resize_rates(n);
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
@@ -126,7 +129,7 @@ template <class Real> class GpuEngine final : public Engine {
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + ace2_.bytes() + key_.bytes() + key_alt_.bytes() +
                idx_.bytes() + idx_alt_.bytes() + cell_begin_.bytes() + tmp_pos_.bytes() +
                tmp_vel_.bytes() + tmp_real_.bytes() + tmp_u8_.bytes() + tmp_u16_.bytes() + tmp_u32_.bytes() +
-               cub_tmp_.bytes();
+               cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() + divr_.bytes();
     return b / double(std::max(1u, n_));
   }
   Snapshot snapshot(double t, std::uint64_t step) const override {
@@ -137,15 +140,16 @@ template <class Real> class GpuEngine final : public Engine {
     const auto kind = kind_.download();
     const auto idp = idp_.download();
     const auto excl = excl_.download();
+    const auto visc = visc_.download();
     return build_snapshot(t, step, n_, pos.data(), vel.data(), rho.data(), mk.data(), kind.data(), idp.data(),
-                          excl.data(), stepper_.params().eos);
+                          excl.data(), stepper_.params().eos, nn_ ? visc.data() : nullptr);
   }
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
     return {n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
             excl_.data(), velm1_.data(), rhom1_.data(), pospre_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
-            arho_.data(), viscdt_.data(), ace2_.data()};
+            arho_.data(), viscdt_.data(), ace2_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -245,6 +249,15 @@ template <class Real> class GpuEngine final : public Engine {
     arho_.resize(n);
     viscdt_.resize(n);
     ace2_.resize(n);
+    if (nn_) {  // recomputed by every interaction pass: resized, never gathered
+      visc_.resize(n);
+      nu_.resize(n);
+      if (stress_) tau_.resize(6 * n);
+    }
+    if (shifting_) {
+      gradc_.resize(n);
+      divr_.resize(n);
+    }
   }
 
   SimSetup s_;
@@ -253,12 +266,13 @@ template <class Real> class GpuEngine final : public Engine {
   CellGrid grid_{};
   unsigned n_ = 0;
   std::size_t nfluid_ = 0;
+  bool nn_ = false, stress_ = false, shifting_ = false;
   std::uint64_t excluded_[4] = {};
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
   DeviceBuffer<Vec3d> pos_, pospre_, tmp_pos_;
-  DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_;
-  DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, max_d_;
+  DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_, gradc_;
+  DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, max_d_, visc_, nu_, tau_, divr_;
   DeviceBuffer<std::uint8_t> kind_, excl_, tmp_u8_, cub_tmp_;
   DeviceBuffer<std::uint16_t> mk_, tmp_u16_;
   DeviceBuffer<std::uint32_t> idp_, tmp_u32_;

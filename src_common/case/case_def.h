@@ -81,6 +81,8 @@ struct Parameters {
   double shift_coef = -2, shift_tfs = 0;
   std::string engine = "auto";  // cpu | gpu | auto
   double visc_dt_coef = 0.125;  // C_visc of the viscous time step
+  std::string nn_viscous_form = "laminar";  // laminar | stress (parameter NNViscousForm)
+  int velocity_gradient_correction = 0;     // parameter VelocityGradientCorrection 0|1
   // Every <parameter> as written (key -> value, line), for extensions and for run.json.
   std::map<std::string, std::pair<std::string, int>> raw;
 };
@@ -103,6 +105,26 @@ struct DrawCommand {
   Vec3d vec{0, 0, 0};                // move offset, rotate axis
 };
 
+struct NnPhase {            // execution/special/nnphases/phase (DualSPHysics-NNewtonian)
+  int mkfluid = 0; int line = 0;
+  double rhop = 1000;       // density, kg/m^3
+  double visco = 0;         // kinematic viscosity or consistency index, m^2/s
+  double tau_yield = 0;     // specific yield stress, Pa m^3/kg (yield stress / density)
+  double hbp_m = 0;         // Papanastasiou exponent, s
+  double hbp_n = 1;         // flow index (1: Bingham)
+  double visco_max = 0;     // cap on the apparent kinematic viscosity, m^2/s (0: none)
+};
+struct FibreSpec {          // execution/special/fibres (the project's extension)
+  int mkfluid = 0; int line = 0;
+  double volumefraction = 0;   // c
+  double aspectratio = 1;      // r_e
+  double interaction = 0;      // C_I
+  std::string closure = "ibof";  // ibof | hybrid | quadratic | linear
+  bool isotropic = true;
+  double initial[6] = {1.0/3, 1.0/3, 1.0/3, 0, 0, 0};  // a11 a22 a33 a12 a13 a23
+  std::string viscosity = "ghanbari-karihaloo";     // or none
+};
+
 struct CaseDef {
   std::string file;  // path as given
   std::string name;  // case name (file name without _Def.xml)
@@ -114,6 +136,8 @@ struct CaseDef {
   std::vector<DrawCommand> commands;
   std::vector<MotionObject> motions;
   std::vector<InitialVelocity> initials;
+  std::vector<NnPhase> nnphases;  // execution/special/nnphases, one per fluid mk at most
+  std::vector<FibreSpec> fibres;  // execution/special/fibres, one per fluid mk at most
   Parameters params;
   std::vector<std::string> warnings;  // unknown keys etc., printed at start
 };

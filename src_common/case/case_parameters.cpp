@@ -18,7 +18,7 @@ const char* kNoEffect[] = {"SavePosDouble", "PosDouble", "RigidAlgorithm", "FtPa
                            "SlipMode", "NoPenetration", "MdbcFastSingle", "MdbcThreshold", "TimeOutExtra",
                            "NstepsBreak"};
 // Keys that later features read from Parameters::raw: accepted silently.
-const char* kLater[] = {"RheologyTreatment", "VelocityGradientType", "Precision"};
+const char* kLater[] = {"Precision"};
 
 bool parse_domain(const std::string& text, DomainBound& out) {
   std::string t = trim(text);
@@ -132,6 +132,18 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     std::transform(v.begin(), v.end(), v.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
     if (v != "cpu" && v != "gpu" && v != "auto") x_.fail(n, "value", "Engine = " + value + " is not known", "cpu, gpu, auto");
     p_.engine = v;
+  } else if (key == "NNViscousForm") {
+    std::string v = value;
+    std::transform(v.begin(), v.end(), v.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    if (v != "laminar" && v != "stress")
+      x_.fail(n, "value", "NNViscousForm = " + value + " is not known", "laminar, stress");
+    p_.nn_viscous_form = v;
+  } else if (key == "VelocityGradientCorrection") {
+    p_.velocity_gradient_correction = pick(0, 1, "0 (off), 1 (on)");
+  } else if (key == "RheologyTreatment") {  // DualSPHysics-NNewtonian; nothing to store
+    pick(1, 2, "1 (single-phase), 2 (single and multi-phase)");
+  } else if (key == "VelocityGradientType") {  // DualSPHysics-NNewtonian; nothing to store
+    pick(1, 2, "1 (finite differences, FDA), 2 (SPH)");
   } else if (key == "Boundary") {
     pick(1, 1, "1 (DBC; mDBC is not supported)");
   } else if (key.size() == 13 && key.compare(1, 11, "PeriodicInc") == 0) {
@@ -239,7 +251,7 @@ void read_execution(const XmlContext& x, const pugi::xml_node& exec, CaseDef& c)
     const std::string name = n.name();
     if (name == "parameters") r.parameters(n);
     else if (name == "simulationdomain") r.domain(n);  // DualSPHysics v4 places it here
-    else if (name == "special") continue;              // nnphases, fibres, ...: read by their features
+    else if (name == "special") read_special(x, n, c);  // nnphases, fibres
     else c.warnings.push_back(x.file() + ":" + std::to_string(x.line(n)) + ": <" + name +
                               "> in <execution> is ignored");
   }

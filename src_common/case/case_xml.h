@@ -62,5 +62,7 @@ struct CaseDef;
 namespace casexml {
 // <execution>: parameters, simulationdomain, periodicity (case_parameters.cpp).
 void read_execution(const XmlContext& x, const pugi::xml_node& execution, CaseDef& c);
+// <execution><special>: nnphases and fibres (case_special.cpp). Needs c.commands (the drawn fluid mks).
+void read_special(const XmlContext& x, const pugi::xml_node& special, CaseDef& c);
 }  // namespace casexml
 }  // namespace fsph

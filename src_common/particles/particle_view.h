@@ -17,6 +17,9 @@ template <class Real> struct ParticleView {
   const Real* rho;
   const Real* press;
   const std::uint8_t* kind;
+  const std::uint16_t* mk;
+  const Real* visc;  // apparent dynamic viscosity (non-Newtonian runs), else null
+  const Real* tau;   // deviatoric stress, 6 per particle: xx yy zz xy xz yz (stress form), else null
 };
 
 // Rates an interaction pass produces per particle.

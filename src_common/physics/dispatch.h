@@ -25,7 +25,9 @@ template <class Real, class F> void dispatch_physics(int kernel, int visco, int 
     };
     if (visco == kViscoArtificial) return with_visco(IntTag<kViscoArtificial>{});
     if (visco == kViscoLaminar) return with_visco(IntTag<kViscoLaminar>{});
-    throw std::invalid_argument("ViscoTreatment must be 1 or 3");
+    if (visco == kViscoNnLaminar) return with_visco(IntTag<kViscoNnLaminar>{});
+    if (visco == kViscoNnStress) return with_visco(IntTag<kViscoNnStress>{});
+    throw std::invalid_argument("viscosity treatment must be 1, 3, 4 or 5");
   };
   if (kernel == 1) return with_kernel(KernelTag<CubicKernel<Real>>{});
   if (kernel == 2) return with_kernel(KernelTag<WendlandKernel<Real>>{});

@@ -4,6 +4,11 @@
 //   Artificial viscosity (Monaghan): Pi_ab = -alpha c0 mu_ab / rhobar for v_ab.r_ab < 0,
 //     mu_ab = h v_ab.r_ab / (r_ab^2 + eta^2); acceleration -sum_b m_b Pi_ab gradW_ab.
 //   Laminar (Lo & Shao): sum_b m_b 4 nu r_ab.gradW_ab / ((rho_a + rho_b)(r_ab^2 + eta^2)) v_ab.
+//   Non-Newtonian, per-particle apparent viscosity mu (section 2), either the variable-viscosity
+//     laminar form sum_b m_b (mu_a + mu_b) r_ab.gradW_ab / (rho_a rho_b (r_ab^2 + eta^2)) v_ab
+//     or the stress divergence sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . gradW_ab, tau = 2 mu Ds.
+//     A wall particle carries the viscosity (times ViscoBoundFactor) and stress of the fluid
+//     particle it faces.
 //   Density diffusion D_a = 2 delta h c0 sum_b psi_ab r_ab.gradW_ab / (r_ab^2 + eta^2) V_b with
 //     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
 //     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
@@ -14,6 +19,7 @@
 #include "neighbours/cell_grid.h"
 #include "particles/particle_view.h"
 #include "physics/sph_params.h"
+#include "physics/viscous_operator.h"
 
 namespace fsph {
 
@@ -52,17 +58,26 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     const Real prs = (pri + v.press[j]) / (rhoi * rhoj);
     Real f = -mj * prs * fac;  // acceleration = f * r_ab
     // Viscosity.
-    const Real visc = fluid_j ? p.visco : p.visco_bound;
     if constexpr (Visco == kViscoArtificial) {
+      const Real visc = fluid_j ? p.visco : p.visco_bound;
       if (dvdx < Real(0)) {
         const Real pi_ab = -visc * p.c0 * p.h * dot_rr2 / (Real(0.5) * (rhoi + rhoj));
         f += -mj * pi_ab * fac;
       }
       ace += f * dx;
-    } else {
+    } else if constexpr (Visco == kViscoLaminar || Visco == kViscoNnLaminar) {
       ace += f * dx;
-      const Real lam = mj * Real(4) * visc * fac * r2 / ((rhoi + rhoj) * (r2 + p.eta2));
-      ace += lam * dv;
+      ace += laminar_viscous_pair(dv, fac, r2, mj, laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j), p.eta2);
+    } else {  // kViscoNnStress
+      ace += f * dx;
+      const Real* ti = v.tau + 6 * i;
+      const Real* tj = fluid_j ? v.tau + 6 * j : ti;
+      const Real ci = Real(1) / (rhoi * rhoi), cj = fluid_j ? Real(1) / (rhoj * rhoj) : ci * p.nn.visco_bound_factor;
+      Real t[6];
+      for (int c = 0; c < 6; ++c) t[c] = ti[c] * ci + tj[c] * cj;
+      const Vec3<Real> gw = fac * dx;  // gradW_ab
+      ace += mj * Vec3<Real>{t[0] * gw.x + t[3] * gw.y + t[4] * gw.z, t[3] * gw.x + t[1] * gw.y + t[5] * gw.z,
+                             t[4] * gw.x + t[5] * gw.y + t[2] * gw.z};
     }
     // Density diffusion: fluid-fluid pairs, and fluid-boundary for the "full" Fourtakas.
     if constexpr (Ddt != kDdtNone) {

@@ -2,10 +2,25 @@
 #pragma once
 #include "core/vec3.h"
 #include "physics/eos.h"
+#include "physics/rheology.h"
 
 namespace fsph {
 
-enum ViscoKind : int { kViscoArtificial = 1, kViscoLaminarSps = 2, kViscoLaminar = 3 };
+// 1-3 are DualSPHysics' ViscoTreatment codes; 4 and 5 are the per-particle apparent viscosity
+// of non-Newtonian phases in the variable-viscosity laminar form and the stress-divergence form.
+enum ViscoKind : int { kViscoArtificial = 1, kViscoLaminarSps = 2, kViscoLaminar = 3, kViscoNnLaminar = 4, kViscoNnStress = 5 };
+
+constexpr int kMaxPhases = 8;
+constexpr int kMaxPhaseMk = 64;
+
+// Per-fluid-mk rheology: the law of each phase, and which phase each fluid mk uses.
+template <class Real> struct PhaseTable {
+  HbpLaw<Real> law[kMaxPhases];
+  signed char phase_of_mk[kMaxPhaseMk];  // -1: not a non-Newtonian fluid
+  Real visco_bound_factor;
+  int vgrad_correction;                  // 1: kernel-gradient corrected velocity gradient
+  int two_d;
+};
 enum DdtKind : int { kDdtNone = 0, kDdtMolteni = 1, kDdtFourtakas = 2, kDdtFourtakasFull = 3 };
 
 template <class Real> struct SphParams {
@@ -20,6 +35,7 @@ template <class Real> struct SphParams {
   Real ddt_coef;     // 2 delta h c0 (density diffusion)
   Vec3<Real> ddt_g;  // rho0 g / B: hydrostatic part of Fourtakas' diffusion
   Vec3<Real> gravity;
+  PhaseTable<Real> nn;  // used by kViscoNnLaminar / kViscoNnStress only
 };
 
 }  // namespace fsph

@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.h"
 #include "particles/particle_view.h"
+#include "physics/sph_params.h"
 #include "physics/time_step.h"
 
 namespace fsph {
@@ -31,7 +32,20 @@ struct RunStats {
   double t = 0, wall = 0, step_wall = 0, dt_min_seen = 1e300, dt_max_seen = 0;
   std::uint64_t particle_steps = 0;  // sum over steps of active particles
   int snapshots = 0;
+  double visc_min = 1e300, visc_max = -1;  // apparent viscosity of fluid particles seen in snapshots
 };
+
+// Range of the apparent viscosity over the fluid particles of a snapshot (non-Newtonian runs).
+void track_viscosity(const Snapshot& sn, RunStats& st) {
+  const SnapshotField* v = sn.find("visc");
+  const SnapshotField* k = sn.find("kind");
+  if (!v || !k || sn.step == 0) return;  // the initial state has no viscosity computed yet
+  for (std::size_t i = 0; i < sn.np; ++i)
+    if (k->get(i) == kKindFluid) {
+      st.visc_min = std::min(st.visc_min, v->get(i));
+      st.visc_max = std::max(st.visc_max, v->get(i));
+    }
+}
 
 void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, const RunStats& st,
                     const std::string& status) {
@@ -67,6 +81,21 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
                              {"viscous", c.dt_limit[kDtViscous]}, {"fixed", c.dt_limit[kDtFixed]}}}};
   j["excluded"] = {{"total", c.excluded()}, {"out_of_domain", c.excluded_domain},
                    {"density_out_of_range", c.excluded_rho}, {"not_finite", c.excluded_nonfinite}};
+  if (!s.phases.empty()) {
+    nlohmann::json ph = nlohmann::json::array(), approx = nlohmann::json::array();
+    for (const auto& l : s.phases) {
+      ph.push_back({{"mkfluid", l.mkfluid}, {"consistency_pa_s", l.k}, {"flow_index", l.n}, {"yield_stress_pa", l.tau_y},
+                    {"papanastasiou_m_s", l.m}, {"fibre_factor", l.fibre_factor}, {"viscosity_cap_pa_s", l.mu_max}});
+      if (l.mu_max > 0)
+        approx.push_back("apparent viscosity of mkfluid " + std::to_string(l.mkfluid) + " capped at " +
+                         std::to_string(l.mu_max) + " Pa s (visco_max): faster, less accurate near yield");
+    }
+    j["rheology"] = {{"viscous_form", s.visco_kind == kViscoNnStress ? "stress" : "laminar"},
+                     {"velocity_gradient_correction", s.params.velocity_gradient_correction != 0},
+                     {"phases", ph},
+                     {"apparent_viscosity_seen_pa_s", {{"min", st.visc_max >= 0 ? st.visc_min : 0.0}, {"max", std::max(st.visc_max, 0.0)}}}};
+    j["approximations"] = approx;
+  }
   j["status"] = status;
   write_file_atomic(ctx.outdir + "/run.json", j.dump(2) + "\n");
 }
@@ -88,6 +117,7 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
     char name[64];
     std::snprintf(name, sizeof name, "/part_%04d.fsph", st.snapshots);
     Snapshot sn = e.snapshot(t, st.steps);
+    track_viscosity(sn, st);
     sn.attributes["case"] = s.case_name;
     sn.attributes["engine"] = e.name();
     sn.attributes["precision"] = ctx.precision;

@@ -7,6 +7,8 @@
 
 #include "core/error.h"
 #include "physics/eos.h"
+#include "physics/rheology.h"
+#include "physics/sph_params.h"
 #include "particles/particle_view.h"
 
 namespace fsph {
@@ -55,6 +57,71 @@ void hydrostatic_densities(SimSetup& s, int mode) {
   }
 }
 
+// Non-Newtonian phases and fibre-dependent viscosity (PHYSICS.md section 2): one law per fluid mk.
+void setup_rheology(const CaseDef& c, SimSetup& s) {
+  const Parameters& p = c.params;
+  bool fibre_visc = false;
+  for (const auto& f : c.fibres) fibre_visc |= f.viscosity == "ghanbari-karihaloo" && f.volumefraction > 0;
+  s.visco_kind = p.visco_treatment;
+  if (c.nnphases.empty() && !fibre_visc) return;
+  s.visco_kind = p.nn_viscous_form == "stress" ? kViscoNnStress : kViscoNnLaminar;
+  auto fibre_factor = [&](int mk, int& line) {
+    for (const auto& f : c.fibres)
+      if (f.mkfluid == mk && f.viscosity == "ghanbari-karihaloo") {
+        line = f.line;
+        return fibre_viscosity_factor(f.volumefraction, f.aspectratio);
+      }
+    return 1.0;
+  };
+  for (const auto& ph : c.nnphases) {
+    if (std::abs(ph.rhop - s.rho0) > 1e-9 * s.rho0)
+      throw CaseError(c.file, ph.line, "rhop", "value",
+                      "a phase density other than rhop0 (" + std::to_string(s.rho0) + ") is not supported yet",
+                      "the value of constantsdef/rhop0");
+    int line = 0;
+    PhaseLawSetup l;
+    l.mkfluid = ph.mkfluid;
+    l.fibre_factor = fibre_factor(ph.mkfluid, line);
+    l.k = ph.visco * ph.rhop * l.fibre_factor;
+    l.n = ph.hbp_n;
+    l.tau_y = ph.tau_yield * ph.rhop;
+    l.m = ph.hbp_m;
+    l.mu_max = ph.visco_max * ph.rhop;
+    s.phases.push_back(l);
+  }
+  for (const auto& f : c.fibres) {  // fibres in a Newtonian fluid: laminar viscosity times the factor
+    bool has_phase = false;
+    for (const auto& ph : c.nnphases) has_phase |= ph.mkfluid == f.mkfluid;
+    if (has_phase || f.viscosity != "ghanbari-karihaloo") continue;
+    if (p.visco_treatment == kViscoArtificial)
+      throw CaseError(c.file, f.line, "viscosity", "value",
+                      "the fibre viscosity factor needs a physical viscosity, but ViscoTreatment is 1 (artificial)",
+                      "an nnphases phase for mkfluid " + std::to_string(f.mkfluid) + ", ViscoTreatment 3, or viscosity none");
+    int line = 0;
+    PhaseLawSetup l;
+    l.mkfluid = f.mkfluid;
+    l.fibre_factor = fibre_factor(f.mkfluid, line);
+    l.k = p.visco * s.rho0 * l.fibre_factor;
+    s.phases.push_back(l);
+  }
+  if (p.visco_treatment == kViscoArtificial)
+    for (std::size_t i = 0; i < s.kind.size(); ++i) {
+      if (s.kind[i] != kKindFluid) continue;
+      bool found = false;
+      for (const auto& l : s.phases) found |= l.mkfluid == s.mk[i];
+      if (!found)
+        throw CaseError(c.file, param_line(p, "ViscoTreatment"), "parameter", "value",
+                        "fluid mk " + std::to_string(s.mk[i]) + " has no nnphases phase, and artificial viscosity "
+                        "cannot be mixed with non-Newtonian phases", "a phase for every fluid mk, or ViscoTreatment 3");
+    }
+  if (s.phases.size() > std::size_t(kMaxPhases))
+    throw CaseError(c.file, 0, "nnphases", "", "more than " + std::to_string(kMaxPhases) + " fluid rheologies", "");
+  for (const auto& l : s.phases)
+    if (l.mkfluid < 0 || l.mkfluid >= kMaxPhaseMk)
+      throw CaseError(c.file, 0, "phase", "mkfluid", "mkfluid " + std::to_string(l.mkfluid) + " is too large",
+                      "0 .. " + std::to_string(kMaxPhaseMk - 1));
+}
+
 }  // namespace
 
 SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOverrides& o) {
@@ -75,9 +142,6 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
   if (p.visco_treatment == 2)
     throw CaseError(c.file, param_line(p, "ViscoTreatment"), "parameter", "value",
                     "ViscoTreatment 2 (laminar+SPS) is not implemented yet", "1 artificial, 3 laminar");
-  if (p.shifting != 0)
-    throw CaseError(c.file, param_line(p, "Shifting"), "parameter", "value",
-                    "particle shifting is not implemented yet", "0");
 
   // Initial state from the generator (boundary first, as generated).
   const std::size_t n = g.pos.size();
@@ -125,16 +189,27 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
   s.massbound = k.massbound.automatic ? s.rho0 * cell_volume / (k.lattice_bound == 2 ? 2 : 1) : k.massbound.value;
   // DualSPHysics' automatic DtIni = h/c0 and DtMin = CoefDtMin h/c0 assume the acoustic limit
   // dominates; with a physical viscosity neither may exceed the viscous limit.
-  double dt_ref = s.h / s.c0;
-  if (p.visco_treatment != 1 && p.visco > 0)
-    dt_ref = std::min(dt_ref, p.visc_dt_coef * s.h * s.h / (p.visco * std::max(1.0, p.visco_bound_factor)));
-  s.dt_ini = p.dt_ini > 0 ? p.dt_ini : dt_ref;
-  s.dt_min = p.dt_min > 0 ? p.dt_min : p.coef_dt_min * dt_ref;
+  s.dt_ini = p.dt_ini > 0 ? p.dt_ini : s.h / s.c0;
+  s.dt_min = p.dt_min > 0 ? p.dt_min : p.coef_dt_min * s.h / s.c0;
   s.time_max = o.tmax > 0 ? o.tmax : p.time_max;
   s.time_out = o.tout > 0 ? o.tout : p.time_out;
   s.max_steps = o.max_steps;
 
   if (k.rhopgradient == 2 || k.rhopgradient == 3) hydrostatic_densities(s, k.rhopgradient);
+  setup_rheology(c, s);
+  // The largest physical viscosity the run can see; DtIni and the automatic DtMin must not exceed
+  // the viscous limit it sets (DualSPHysics' h/c0 assumes the acoustic limit dominates).
+  double nu_max = p.visco_treatment == kViscoArtificial ? 0.0 : p.visco;
+  for (const auto& l : s.phases) {
+    const double mu0 = l.n == 1 ? l.k + l.tau_y * l.m : 0.0;  // HB with n < 1: unbounded unless capped
+    nu_max = std::max(nu_max, (l.mu_max > 0 && (mu0 == 0 || l.mu_max < mu0) ? l.mu_max : mu0) / s.rho0);
+  }
+  nu_max *= std::max(1.0, p.visco_bound_factor);
+  if (nu_max > 0) {
+    const double dt_visc = p.visc_dt_coef * s.h * s.h / nu_max;
+    if (!(p.dt_ini > 0)) s.dt_ini = std::min(s.dt_ini, dt_visc);
+    if (!(p.dt_min > 0)) s.dt_min = std::min(s.dt_min, p.coef_dt_min * dt_visc);
+  }
 
   // Simulation domain: particle bounding box, modified by simulationdomain.
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};

@@ -18,6 +18,13 @@ struct RunOverrides {
   long long max_steps = -1;
 };
 
+// The rheology of one fluid mk in SI units (dynamic viscosities), from nnphases and fibres.
+struct PhaseLawSetup {
+  int mkfluid = 0;
+  double k = 0, n = 1, tau_y = 0, m = 0, mu_max = 0;  // HbpLaw: consistency, index, yield stress, exponent, cap
+  double fibre_factor = 1;                            // Ghanbari & Karihaloo factor already in k
+};
+
 struct SimSetup {
   std::string case_name, case_file;
   int dim = 3;
@@ -28,6 +35,8 @@ struct SimSetup {
   double time_max = 1, time_out = 0.01;
   long long max_steps = -1;
   Parameters params;
+  int visco_kind = 1;  // ViscoKind actually run: ViscoTreatment, or 4/5 with non-Newtonian phases
+  std::vector<PhaseLawSetup> phases;
   DomainBox domain{};
   std::vector<MotionObject> motions;
   // Initial state, boundary particles first.

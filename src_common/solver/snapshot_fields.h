@@ -12,11 +12,12 @@ namespace fsph {
 template <class Real>
 Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d* pos_, const Vec3<Real>* vel_,
                         const Real* rho_, const std::uint16_t* mk_, const std::uint8_t* kind_,
-                        const std::uint32_t* idp_, const std::uint8_t* excl_, const TaitEos<Real>& eos) {
+                        const std::uint32_t* idp_, const std::uint8_t* excl_, const TaitEos<Real>& eos,
+                        const Real* visc_ = nullptr) {
   std::vector<std::uint32_t> idp;
   std::vector<Vec3d> pos;
   std::vector<Vec3<Real>> vel;
-  std::vector<Real> rho, press;
+  std::vector<Real> rho, press, visc;
   std::vector<std::uint16_t> mk;
   std::vector<std::uint8_t> kind;
   for (std::size_t i = 0; i < n; ++i) {
@@ -28,6 +29,7 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
     press.push_back(eos.pressure(rho_[i]));
     mk.push_back(mk_[i]);
     kind.push_back(kind_[i]);
+    if (visc_) visc.push_back(visc_[i]);
   }
   Snapshot sn;
   sn.time = t;
@@ -41,6 +43,7 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
   sn.fields.push_back(SnapshotField::make("press", rt, 1, press));
   sn.fields.push_back(SnapshotField::make("mk", FieldType::u16, 1, mk));
   sn.fields.push_back(SnapshotField::make("kind", FieldType::u8, 1, kind));
+  if (visc_) sn.fields.push_back(SnapshotField::make("visc", rt, 1, visc));  // apparent viscosity, Pa s
   return sn;
 }
 

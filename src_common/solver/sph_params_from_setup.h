@@ -19,6 +19,15 @@ template <class Real> SphParams<Real> sph_params_from_setup(const SimSetup& s) {
   p.ddt_coef = s.params.density_dt ? Real(2 * s.params.density_dt_value * s.h * s.c0) : Real(0);
   p.ddt_g = Vec3<Real>{Real(s.rho0 * s.gravity.x / s.b), Real(s.rho0 * s.gravity.y / s.b), Real(s.rho0 * s.gravity.z / s.b)};
   p.gravity = vcast<Real>(s.gravity);
+  for (int m = 0; m < kMaxPhaseMk; ++m) p.nn.phase_of_mk[m] = -1;
+  for (std::size_t i = 0; i < s.phases.size() && i < std::size_t(kMaxPhases); ++i) {
+    const PhaseLawSetup& l = s.phases[i];
+    p.nn.law[i] = HbpLaw<Real>{Real(l.k), Real(l.n), Real(l.tau_y), Real(l.m), Real(l.mu_max)};
+    p.nn.phase_of_mk[l.mkfluid] = static_cast<signed char>(i);
+  }
+  p.nn.visco_bound_factor = Real(s.params.visco_bound_factor);
+  p.nn.vgrad_correction = s.params.velocity_gradient_correction;
+  p.nn.two_d = s.dim == 2;
   return p;
 }
 

@@ -29,8 +29,15 @@ template <class Real> struct StateArrays {
   Real* arho;
   Real* viscdt;
   Real* ace2;  // |dv/dt|^2 of fluid particles (0 elsewhere), for the force time step
+  // Non-Newtonian runs only (else null).
+  Real* visc;  // apparent dynamic viscosity, Pa s
+  Real* nu;    // visc / rho of fluid particles (0 elsewhere), for the viscous time step
+  Real* tau;   // deviatoric stress 2 mu Ds, 6 per particle (stress-divergence form only)
+  // Particle shifting only (else null).
+  Vec3<Real>* gradc;  // concentration gradient
+  Real* divr;         // divergence of position (free-surface test)
 
-  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind}; }
+  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind, mk, visc, tau}; }
 };
 
 }  // namespace fsph

@@ -6,6 +6,9 @@
 #include "physics/integrators.h"
 #include "physics/interaction.h"
 #include "physics/particle_checks.h"
+#include "physics/shifting.h"
+#include "physics/strain_rate.h"
+#include "physics/velocity_gradient.h"
 #include "solver/state_arrays.h"
 
 namespace fsph {
@@ -37,6 +40,61 @@ template <class Real, class Kernel, int Visco, int Ddt> struct InteractionBody {
     a.ace2[i] = ffinite(ace2) ? ace2 : Real(0);
     a.arho[i] = r.arho;
     a.viscdt[i] = ffinite(r.viscdt) ? r.viscdt : Real(0);
+  }
+};
+
+// Apparent viscosity (and, for the stress form, the stress) of every fluid particle of a
+// non-Newtonian run, from its velocity gradient and the law of its phase.
+template <class Real, class Kernel, bool Stress> struct ViscosityBody {
+  StateArrays<Real> a;
+  CellGrid grid;
+  const unsigned* cell_begin;
+  const unsigned* cell_end;
+  SphParams<Real> p;
+  Kernel k;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    const int ph = a.kind[i] == kKindFluid && a.mk[i] < kMaxPhaseMk ? p.nn.phase_of_mk[a.mk[i]] : -1;
+    if (ph < 0) {  // boundary (takes the viscosity of the fluid it faces) or a Newtonian fluid
+      a.visc[i] = a.kind[i] == kKindFluid ? p.visco * a.rho[i] : Real(0);
+      a.nu[i] = a.kind[i] == kKindFluid ? p.visco : Real(0);
+      if constexpr (Stress)
+        for (int c = 0; c < 6; ++c) a.tau[6 * i + c] = Real(0);
+      return;
+    }
+    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), grid, cell_begin, cell_end, p, k,
+                                                         p.nn.vgrad_correction != 0, p.nn.two_d != 0);
+    const StrainRate<Real> sr = deviatoric_strain_rate(L);
+    const Real mu = p.nn.law[ph].apparent_viscosity(sr.gdot);
+    a.visc[i] = mu;
+    a.nu[i] = mu / a.rho[i];
+    if constexpr (Stress)
+      for (int c = 0; c < 6; ++c) a.tau[6 * i + c] = Real(2) * mu * sr.ds[c];
+  }
+};
+
+template <class Real, class Kernel> struct ShiftSumsBody {
+  StateArrays<Real> a;
+  CellGrid grid;
+  const unsigned* cell_begin;
+  const unsigned* cell_end;
+  SphParams<Real> p;
+  Kernel k;
+  int mode;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) return;
+    const ShiftSums<Real> s = shifting_sums<Real, Kernel>(i, a.view(), grid, cell_begin, cell_end, p, k, mode);
+    a.gradc[i] = s.gradc;
+    a.divr[i] = s.divr;
+  }
+};
+
+template <class Real> struct ShiftApplyBody {
+  StateArrays<Real> a;
+  Real h, coef, tfs;
+  double dt;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) return;
+    a.pos[i] = a.pos[i] + shift_displacement(ShiftSums<Real>{a.gradc[i], a.divr[i]}, a.vel[i], h, coef, tfs, dt);
   }
 };
 

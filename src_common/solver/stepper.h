@@ -33,11 +33,19 @@ template <class Real, class Backend> class Stepper {
   void rates(double& max_ace, double& max_viscdt) {
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, PressureBody<Real>{a, p_.eos});
-    dispatch_physics<Real>(s_.params.kernel, s_.params.visco_treatment, s_.params.density_dt,
+    dispatch_physics<Real>(s_.params.kernel, s_.visco_kind, s_.params.density_dt,
                            [&](auto ktag, auto vtag, auto dtag) {
       using K = typename decltype(ktag)::type;
-      b_.for_each(a.n, InteractionBody<Real, K, decltype(vtag)::value, decltype(dtag)::value>{
-                           a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)});
+      constexpr int V = decltype(vtag)::value;
+      const K k = K::make(s_.h, s_.dim);
+      if constexpr (V == kViscoNnLaminar || V == kViscoNnStress) {
+        b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k});
+        max_nu_ = b_.max_of(a.nu, a.n) * std::max(1.0, s_.params.visco_bound_factor);
+      }
+      b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value>{a, b_.grid(), b_.cell_begin(),
+                                                                            b_.cell_end(), p_, k});
+      if (s_.params.shifting != 0)
+        b_.for_each(a.n, ShiftSumsBody<Real, K>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k, s_.params.shifting});
     });
     max_ace = std::sqrt(b_.max_of(a.ace2, a.n));
     max_viscdt = b_.max_of(a.viscdt, a.n);
@@ -65,6 +73,13 @@ template <class Real, class Backend> class Stepper {
     for (const ObjectMove& m : motion_.advance(t, dt)) b_.for_each(a.n, MotionBody<Real>{a, m.mk, m.disp, vcast<Real>(m.vel)});
   }
 
+  // Shifting from the sums of the last interaction pass, after the position update.
+  void shift(double dt) {
+    if (s_.params.shifting == 0) return;
+    const StateArrays<Real> a = b_.arrays();
+    b_.for_each(a.n, ShiftApplyBody<Real>{a, p_.h, Real(s_.params.shift_coef), Real(s_.params.shift_tfs), dt});
+  }
+
   void check() {
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max)});
@@ -80,6 +95,7 @@ template <class Real, class Backend> class Stepper {
     if (euler) verlet_count_ = 0;
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
+    shift(si.dt);
     check();
     return si;
   }
@@ -99,6 +115,7 @@ template <class Real, class Backend> class Stepper {
     rates(ma, mv);
     a = b_.arrays();
     b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
+    shift(si.dt);
     check();
     const StepInfo next = pick_dt(ma, mv);
     dt_pre_ = next.dt;

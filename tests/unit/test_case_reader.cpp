@@ -97,8 +97,8 @@ const char* kGood = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
     </casedef>
     <execution>
         <special>
-            <nnphases><phase mkfluid="0"><rhop value="1000"/></phase></nnphases>
-            <fibres mkfluid="0"><volumefraction value="0.01"/></fibres>
+            <nnphases><phase mkfluid="0"><rhop value="1000"/><visco value="0.05"/></phase></nnphases>
+            <fibres mkfluid="0"><volumefraction value="0.01"/><aspectratio value="50"/></fibres>
         </special>
         <parameters>
             <parameter key="StepAlgorithm" value="2" comment="Symplectic" />

@@ -68,7 +68,7 @@ TEST(VelocityGradient, LinearFieldExactWithCorrection) {
     Lattice l = make_lattice(n, dim, dp, G);
     l.p.support2 = 4 * h * h;
     const auto k = WendlandKernel<double>::make(h, dim);
-    const ParticleView<double> v{unsigned(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(), l.kind.data()};
+    const ParticleView<double> v{unsigned(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(), l.kind.data(), nullptr, nullptr, nullptr};
     const unsigned centre = unsigned((n / 2) * (dim == 3 ? n * n : n) + (dim == 3 ? (n / 2) * n : 0) + n / 2);
     const unsigned corner_top = unsigned(l.pos.size() - 1);  // truncated support: a corner of the block
     const double gmax = 1.0;
@@ -88,7 +88,7 @@ TEST(VelocityGradient, SimpleShearRate) {
   Lattice l = make_lattice(9, 2, dp, G);
   l.p.support2 = 4 * h * h;
   const auto k = CubicKernel<double>::make(h, 2);
-  const ParticleView<double> v{unsigned(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(), l.kind.data()};
+  const ParticleView<double> v{unsigned(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(), l.kind.data(), nullptr, nullptr, nullptr};
   const Mat3<double> L = velocity_gradient(40u, v, l.grid, &l.begin, &l.end, l.p, k, true, true);
   double ds2 = 0;
   for (int a = 0; a < 3; ++a)

@@ -1,0 +1,53 @@
+// The laminar viscous term as a matrix-free operator on a velocity field (PHYSICS.md section 1-2):
+//   A(u)_a = sum_b m_b (mu_a + mu_b) r_ab.gradW_ab / (rho_a rho_b (r_ab^2 + eta^2)) (u_a - u_b)   [m/s^2]
+// (Lo & Shao's Newtonian form is the case mu = rho nu with (mu_a + mu_b)/(rho_a rho_b) -> 4 nu/(rho_a + rho_b)).
+// The interaction applies it to the particle velocities; an implicit solver can apply the same
+// operator to any field u (Krylov vector) with the viscosities frozen.
+#pragma once
+#include "core/hd.h"
+#include "neighbours/cell_grid.h"
+#include "particles/particle_view.h"
+#include "physics/sph_params.h"
+
+namespace fsph {
+
+// One pair's contribution. mu_sum_over_rho2 = (mu_a + mu_b)/(rho_a rho_b) [m^2/s].
+template <class Real>
+FIBERSPH_INL Vec3<Real> laminar_viscous_pair(Vec3<Real> du, Real fac, Real r2, Real mj, Real mu_sum_over_rho2, Real eta2) {
+  return (mj * mu_sum_over_rho2 * fac * r2 / (r2 + eta2)) * du;
+}
+
+// (mu_a + mu_b)/(rho_a rho_b) of a pair for the laminar forms; wall particles take the
+// viscosity of the fluid particle they face (times ViscoBoundFactor).
+template <class Real, int Visco>
+FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const SphParams<Real>& p, unsigned i, unsigned j,
+                                           bool fluid_j) {
+  const Real rhoi = v.rho[i], rhoj = v.rho[j];
+  if constexpr (Visco == kViscoLaminar) {
+    return Real(4) * (fluid_j ? p.visco : p.visco_bound) / (rhoi + rhoj);
+  } else {
+    const Real mui = v.visc[i];
+    const Real muj = fluid_j ? v.visc[j] : mui * p.nn.visco_bound_factor;
+    return (mui + muj) / (rhoi * rhoj);
+  }
+}
+
+template <class Real, class Kernel, int Visco>
+FIBERSPH_INL Vec3<Real> viscous_operator(unsigned i, const ParticleView<Real>& v, const Vec3<Real>* u, const CellGrid& g,
+                                         const unsigned* cell_begin, const unsigned* cell_end,
+                                         const SphParams<Real>& p, const Kernel& k) {
+  Vec3<Real> acc{0, 0, 0};
+  if (v.kind[i] != kKindFluid) return acc;
+  const Vec3<Real> ui = u[i];
+  for_each_neighbour(g, cell_begin, cell_end, v.pos, v.pos[i], [&](unsigned j, const Vec3d& dxd, double r2d) {
+    if (r2d >= double(p.support2) || j == i) return;
+    const bool fluid_j = v.kind[j] == kKindFluid;
+    const Real r2 = Real(r2d);
+    const Real fac = k.fac(fsqrt(r2));
+    const Real mj = fluid_j ? p.massfluid : p.massbound;
+    acc += laminar_viscous_pair(ui - u[j], fac, r2, mj, laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j), p.eta2);
+  });
+  return acc;
+}
+
+}  // namespace fsph

@@ -1,0 +1,115 @@
+// Bingham plane Poiseuille flow at steady state against the analytic solution (PHYSICS.md
+// section 4), and against the regularised (Papanastasiou) 1-D solution of the same m.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "run_case.h"
+
+using namespace fsph;
+
+namespace {
+// Case constants (xml_cases/bingham_poiseuille2d_Def.xml).
+constexpr double kG = 1000 * 10.0, kH = 0.005, kMu = 1.0, kTauY = 25.0, kM = 20.0;
+
+double bingham(double y) {
+  const double y0 = kTauY / kG, a = std::abs(y);
+  if (a < y0) return kG * (kH - y0) * (kH - y0) / (2 * kMu);
+  return kG * (kH * kH - a * a) / (2 * kMu) - kTauY * (kH - a) / kMu;
+}
+
+// Steady regularised profile: shear stress G|y| = mu gdot + tau_y (1 - exp(-m gdot)), integrated from the wall.
+struct Regularised {
+  std::vector<double> y, u;
+  Regularised() {
+    const int n = 20000;
+    y.resize(n + 1);
+    u.assign(n + 1, 0.0);
+    for (int i = 0; i <= n; ++i) y[i] = kH * i / n;
+    for (int i = n - 1; i >= 0; --i) {
+      const double tau = kG * 0.5 * (y[i] + y[i + 1]);
+      double g = std::max(tau - kTauY, 0.0) / kMu + 1e-30;
+      for (int it = 0; it < 200; ++it) {  // Newton on a monotone function
+        const double e = std::exp(-kM * g);
+        double g2 = g - (kMu * g + kTauY * (1 - e) - tau) / (kMu + kTauY * kM * e);
+        if (g2 <= 0) g2 = 0.5 * g;
+        if (std::abs(g2 - g) <= 1e-15 * g) break;
+        g = g2;
+      }
+      u[i] = u[i + 1] + g * (y[i + 1] - y[i]);
+    }
+  }
+  double at(double yy) const {
+    const double a = std::min(std::abs(yy), kH) / kH * (y.size() - 1);
+    const std::size_t k = std::min<std::size_t>(std::size_t(a), y.size() - 2);
+    return u[k] + (a - k) * (u[k + 1] - u[k]);
+  }
+};
+}  // namespace
+
+TEST(Validation, BinghamPoiseuilleMatchesAnalyticPlug) {
+  const test::CaseRun r = test::run_case("bingham_poiseuille2d_Def.xml", {}, "bingham_poiseuille");
+  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
+  const Snapshot& s = r.snaps.back();
+  const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
+  const double up = bingham(0), y0 = kTauY / kG;
+  const Regularised reg;
+  // Layer-averaged profile u(y), y from the channel centre.
+  std::map<long, std::pair<double, int>> layers;
+  double e2 = 0, e2reg = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < s.np; ++i) {
+    if (kind->get(i) != 2) continue;
+    const double y = pos->get(i, 2) - kH, u = vel->get(i, 0);
+    e2 += std::pow(u - bingham(y), 2);
+    e2reg += std::pow(u - reg.at(y), 2);
+    ++n;
+    auto& l = layers[std::lround(pos->get(i, 2) / r.setup.dp)];
+    l.first += u;
+    ++l.second;
+  }
+  // Plug velocity: the centre layers (|y| < y0 / 2).
+  double uc = 0;
+  int nc = 0;
+  // Plug edge: the sheared profile is u = a + b|y| + c y^2 (exact for Bingham); fit it on the layers
+  // between the plug and the wall, and find where du/d|y| = b + 2 c |y| vanishes.
+  double S[3][3] = {}, R[3] = {};
+  for (const auto& [k, l] : layers) {
+    const double y = k * r.setup.dp - kH, a = std::abs(y), u = l.first / l.second;
+    if (a < 0.5 * y0) {
+      uc += u;
+      ++nc;
+    }
+    if (a > 1.3 * y0 && a < kH - 1.5 * r.setup.dp) {
+      const double f[3] = {1, a, a * a};
+      for (int p = 0; p < 3; ++p) {
+        R[p] += f[p] * u;
+        for (int q = 0; q < 3; ++q) S[p][q] += f[p] * f[q];
+      }
+    }
+  }
+  uc /= nc;
+  // Solve the 3x3 normal equations (Cramer).
+  auto det3 = [](double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  double coef[3];
+  for (int c = 0; c < 3; ++c) {
+    double m[3][3];
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) m[p][q] = q == c ? R[p] : S[p][q];
+    coef[c] = det3(m) / det3(S);
+  }
+  const double y0_sph = -coef[1] / (2 * coef[2]);
+  const double rms = std::sqrt(e2 / n) / up, rms_reg = std::sqrt(e2reg / n) / up;
+  std::printf("bingham poiseuille t=%.3f s: plug velocity %.5f m/s (analytic %.5f, %+.2f %%), plug half-width %.4f mm "
+              "(analytic %.4f, %+.2f %%), RMS error %.2f %% of u_p against Bingham, %.2f %% against the regularised "
+              "1-D solution (m=%g s)\n",
+              s.time, uc, up, 100 * (uc / up - 1), 1e3 * y0_sph, 1e3 * y0, 100 * (y0_sph / y0 - 1), 100 * rms,
+              100 * rms_reg, kM);
+  EXPECT_NEAR(uc, up, 0.02 * up);
+  EXPECT_NEAR(y0_sph, y0, 0.02 * y0);
+  EXPECT_LT(rms, 0.02);
+}
