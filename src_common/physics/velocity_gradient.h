@@ -2,7 +2,10 @@
 //   L_a = sum_b V_b (v_b - v_a) (x) gradW_ab,  V_b = m_b / rho_b,  L_ij = dv_i/dx_j,
 // optionally with the kernel-gradient correction L_a <- L_a B_a, B_a = (sum_b V_b (x_b - x_a) (x) gradW_ab)^-1,
 // which makes L exact for linear fields also where the kernel support is truncated (free surface).
-// Boundary neighbours contribute with their (wall) velocity. In 2-D (x-z plane) the y row and
+// Uncorrected, boundary neighbours contribute with their (wall) velocity; that flattens the
+// field inside the wall and underestimates the shear next to it. Corrected, only fluid
+// neighbours are used (the correction restores consistency where the wall cuts the support),
+// which makes the wall shear exact for a linear profile. In 2-D (x-z plane) the y row and
 // column of the correction matrix are set to identity.
 #pragma once
 #include "core/hd.h"
@@ -47,6 +50,7 @@ FIBERSPH_INL Mat3<Real> velocity_gradient(unsigned i, const ParticleView<Real>& 
   Mat3<Real> L{}, B{};
   for_each_neighbour(g, cell_begin, cell_end, v.pos, pi, [&](unsigned j, const Vec3d& dxd, double r2d) {
     if (r2d >= double(p.support2) || j == i) return;
+    if (correct && v.kind[j] != kKindFluid) return;
     const Vec3<Real> dx = vcast<Real>(dxd);  // x_a - x_b
     const Real fac = k.fac(fsqrt(Real(r2d)));
     const Real vol = (v.kind[j] == kKindFluid ? p.massfluid : p.massbound) / v.rho[j];
