@@ -62,6 +62,13 @@ template <class Real> class CpuEngine final : public Engine {
     nn_ = s.visco_kind == kViscoNnLaminar || s.visco_kind == kViscoNnStress;
     stress_ = s.visco_kind == kViscoNnStress;
     shifting_ = s.params.shifting != 0;
+    fibres_ = s.has_fibres();
+    if (fibres_) {  // runs with fibres only
+      orient_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) orient_[i] = scast<Real>(s.orient[i]);
+      if (stepper_.symplectic()) orientpre_.resize(n);
+      else orientm1_ = orient_;
+    }
     resize_rates(n);
     nfluid_ = s.count(kKindFluid);
   }
@@ -92,19 +99,22 @@ template <class Real> class CpuEngine final : public Engine {
     b += bytes(velm1_) + bytes(rhom1_) + bytes(pospre_) + bytes(velpre_) + bytes(rhopre_);
     b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(ace2_) + bytes(key_) + bytes(perm_);
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
+    b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(orient_fix_);
     b += bytes(cell_begin_) + bytes(cell_end_);
     return b / n;
   }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     return build_snapshot(t, step, pos_.size(), pos_.data(), vel_.data(), rho_.data(), mk_.data(), kind_.data(),
-                          idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr);
+                          idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr,
+                          fibres_ ? orient_.data() : nullptr, stepper_.params().orient.fibre_of_mk);
   }
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
     return {unsigned(pos_.size()), ptr(pos_), ptr(vel_), ptr(rho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
             ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(pospre_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
-            ptr(viscdt_), ptr(ace2_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_)};
+            ptr(viscdt_), ptr(ace2_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
+            ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(orient_fix_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -119,6 +129,12 @@ template <class Real> class CpuEngine final : public Engine {
     for (long i = 0; i < long(n); ++i)
       if (double(x[i]) > m) m = double(x[i]);
     return m;
+  }
+  std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
+    std::uint64_t t = 0;
+#pragma omp parallel for schedule(static) reduction(+ : t)
+    for (long i = 0; i < long(n); ++i) t += x[i];
+    return t;
   }
   // Counting sort by cell (stable), dropping excluded particles; rebuilds the cell ranges.
   void sort_cells() {
@@ -160,6 +176,9 @@ template <class Real> class CpuEngine final : public Engine {
     gather(pospre_, perm_, tmp_pos_);
     gather(velpre_, perm_, tmp_vel_);
     gather(rhopre_, perm_, tmp_real_);
+    gather(orient_, perm_, tmp_orient_);  // empty (skipped) without fibres
+    gather(orientm1_, perm_, tmp_orient_);
+    gather(orientpre_, perm_, tmp_orient_);
     resize_rates(nkeep);
   }
 
@@ -183,15 +202,21 @@ template <class Real> class CpuEngine final : public Engine {
       gradc_.resize(n);
       divr_.resize(n);
     }
+    if (fibres_) {  // rewritten by every pass / update: resized, never gathered
+      dorient_.resize(n);
+      orient_fix_.resize(n);
+    }
   }
 
   SimSetup s_;
   Stepper<Real, CpuEngine> stepper_;
   CellGrid grid_{};
   std::size_t nfluid_ = 0;
-  bool nn_ = false, stress_ = false, shifting_ = false;
+  bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false;
   std::uint64_t excluded_[4] = {};
   std::vector<Vec3d> pos_, pospre_, tmp_pos_;
+  std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
+  std::vector<std::uint32_t> orient_fix_;
   std::vector<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_, gradc_;
   std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, visc_, nu_, tau_, divr_;
   std::vector<std::uint8_t> kind_, excl_, tmp_u8_;

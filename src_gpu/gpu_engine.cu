@@ -4,6 +4,8 @@
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
 
+#include <cstdint>
+
 #include "core/error.h"
 #include "device_buffer.cuh"
 #include "gpu_entry.h"
@@ -99,6 +101,15 @@ template <class Real> class GpuEngine final : public Engine {
     nn_ = s.visco_kind == kViscoNnLaminar || s.visco_kind == kViscoNnStress;
     stress_ = s.visco_kind == kViscoNnStress;
     shifting_ = s.params.shifting != 0;
+    fibres_ = s.has_fibres();
+    if (fibres_) {  // runs with fibres only
+      std::vector<Sym3<Real>> a(n);
+      for (std::size_t i = 0; i < n; ++i) a[i] = scast<Real>(s.orient[i]);
+      orient_.upload(a);
+      if (stepper_.symplectic()) orientpre_.resize(n);
+      else orientm1_.upload(a);
+      sum_d_.resize(1);
+    }
     resize_rates(n);
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
@@ -129,7 +140,9 @@ template <class Real> class GpuEngine final : public Engine {
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + ace2_.bytes() + key_.bytes() + key_alt_.bytes() +
                idx_.bytes() + idx_alt_.bytes() + cell_begin_.bytes() + tmp_pos_.bytes() +
                tmp_vel_.bytes() + tmp_real_.bytes() + tmp_u8_.bytes() + tmp_u16_.bytes() + tmp_u32_.bytes() +
-               cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() + divr_.bytes();
+               cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() + divr_.bytes() +
+               orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() + tmp_orient_.bytes() +
+               orient_fix_.bytes();
     return b / double(std::max(1u, n_));
   }
   Snapshot snapshot(double t, std::uint64_t step) const override {
@@ -141,15 +154,18 @@ template <class Real> class GpuEngine final : public Engine {
     const auto idp = idp_.download();
     const auto excl = excl_.download();
     const auto visc = visc_.download();
+    const auto orient = orient_.download();
     return build_snapshot(t, step, n_, pos.data(), vel.data(), rho.data(), mk.data(), kind.data(), idp.data(),
-                          excl.data(), stepper_.params().eos, nn_ ? visc.data() : nullptr);
+                          excl.data(), stepper_.params().eos, nn_ ? visc.data() : nullptr,
+                          fibres_ ? orient.data() : nullptr, stepper_.params().orient.fibre_of_mk);
   }
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
     return {n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
             excl_.data(), velm1_.data(), rhom1_.data(), pospre_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
-            arho_.data(), viscdt_.data(), ace2_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data()};
+            arho_.data(), viscdt_.data(), ace2_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
+            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), orient_fix_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -169,6 +185,16 @@ template <class Real> class GpuEngine final : public Engine {
     Real m = 0;
     FSPH_CUDA(cudaMemcpy(&m, max_d_.data(), sizeof(Real), cudaMemcpyDeviceToHost));
     return m > Real(0) ? double(m) : 0.0;
+  }
+  std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
+    if (n == 0) return 0;
+    std::size_t bytes = 0;
+    FSPH_CUDA(cub::DeviceReduce::Sum(nullptr, bytes, x, sum_d_.data(), int(n)));
+    cub_tmp_.resize(bytes);
+    FSPH_CUDA(cub::DeviceReduce::Sum(cub_tmp_.data(), bytes, x, sum_d_.data(), int(n)));
+    std::uint32_t t = 0;  // at most n: one flag per particle
+    FSPH_CUDA(cudaMemcpy(&t, sum_d_.data(), sizeof t, cudaMemcpyDeviceToHost));
+    return t;
   }
   void sort_cells() {
     const unsigned n = n_, nc = grid_.ncells();
@@ -214,6 +240,9 @@ template <class Real> class GpuEngine final : public Engine {
     gather(pospre_, perm, nkeep, tmp_pos_);
     gather(velpre_, perm, nkeep, tmp_vel_);
     gather(rhopre_, perm, nkeep, tmp_real_);
+    gather(orient_, perm, nkeep, tmp_orient_);  // empty (skipped) without fibres
+    gather(orientm1_, perm, nkeep, tmp_orient_);
+    gather(orientpre_, perm, nkeep, tmp_orient_);
     n_ = nkeep;
     resize_rates(nkeep);
     for (auto& p : pending_) p = 0;
@@ -258,6 +287,10 @@ template <class Real> class GpuEngine final : public Engine {
       gradc_.resize(n);
       divr_.resize(n);
     }
+    if (fibres_) {  // rewritten by every pass / update: resized, never gathered
+      dorient_.resize(n);
+      orient_fix_.resize(n);
+    }
   }
 
   SimSetup s_;
@@ -266,7 +299,7 @@ template <class Real> class GpuEngine final : public Engine {
   CellGrid grid_{};
   unsigned n_ = 0;
   std::size_t nfluid_ = 0;
-  bool nn_ = false, stress_ = false, shifting_ = false;
+  bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false;
   std::uint64_t excluded_[4] = {};
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
@@ -275,7 +308,8 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, max_d_, visc_, nu_, tau_, divr_;
   DeviceBuffer<std::uint8_t> kind_, excl_, tmp_u8_, cub_tmp_;
   DeviceBuffer<std::uint16_t> mk_, tmp_u16_;
-  DeviceBuffer<std::uint32_t> idp_, tmp_u32_;
+  DeviceBuffer<std::uint32_t> idp_, tmp_u32_, orient_fix_, sum_d_;
+  DeviceBuffer<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
   DeviceBuffer<unsigned> key_, key_alt_, idx_, idx_alt_, cell_begin_;
   DeviceBuffer<unsigned long long> counts_d_;
 };

@@ -4,11 +4,14 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "orient_derived.h"
 
 namespace fsph::tools {
 namespace {
 
 const char* const kOrientNames[6] = {"a11", "a22", "a33", "a12", "a13", "a23"};
+// Columns derived from orient (field kOrientDerivedField), in the order of comp.
+const char* const kDerivedNames[7] = {"a1", "a2", "a3", "px", "py", "pz", "alignment"};
 
 std::string component_name(const SnapshotField& f, int c) {
   static const char* const xyz[3] = {"x", "y", "z"};
@@ -40,6 +43,8 @@ std::vector<CsvColumn> csv_columns(const Snapshot& s) {
   auto add_field = [&](std::size_t k) {
     used[k] = true;
     for (int c = 0; c < s.fields[k].ncomp; ++c) cols.push_back({component_name(s.fields[k], c), int(k), c});
+    if (s.fields[k].name == "orient" && s.fields[k].ncomp == 6)
+      for (int c = 0; c < 7; ++c) cols.push_back({kDerivedNames[c], kOrientDerivedField, c});
   };
   auto index_of = [&](const char* name) -> int {
     for (std::size_t k = 0; k < s.fields.size(); ++k)
@@ -59,6 +64,8 @@ std::vector<CsvColumn> csv_columns(const Snapshot& s) {
 void write_csv(const std::string& path, const Snapshot& s) {
   const auto cols = csv_columns(s);
   const SnapshotField* kind = s.find("kind");
+  const SnapshotField* orient = s.find("orient");
+  const SnapshotField* has_orient = s.find("has_orient");
   write_file_atomic(path, [&](std::FILE* out) {
     std::string line;
     for (std::size_t j = 0; j < cols.size(); ++j) line += (j ? "," : "") + csv_quote(cols[j].name);
@@ -67,8 +74,19 @@ void write_csv(const std::string& path, const Snapshot& s) {
     char buf[40];
     for (std::uint64_t i = 0; i < s.np; ++i) {
       line.clear();
+      OrientDerived od;
+      bool od_done = false;
       for (std::size_t j = 0; j < cols.size(); ++j) {
         if (j) line += ',';
+        if (cols[j].field == kOrientDerivedField) {
+          if (!od_done) od = orient_derived(*orient, has_orient, i);
+          od_done = true;
+          const int c = cols[j].comp;
+          const double v = c < 3 ? od.w[c] : c < 6 ? od.p[c - 3] : od.alignment;
+          std::snprintf(buf, sizeof buf, "%.17g", v);
+          line += buf;
+          continue;
+        }
         if (cols[j].field < 0) {
           line += kind->get(i) == 2 ? '1' : '0';
           continue;

@@ -23,6 +23,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "io/atomic_file.h"
+#include "orient_derived.h"
 
 namespace fsph::tools {
 namespace {
@@ -65,6 +66,25 @@ vtkSmartPointer<vtkDataArray> tensor_array(const SnapshotField& f, vtkIdType n) 
   return a;
 }
 
+// Eigenvalues (largest first), principal direction and alignment of a (orient_derived.h).
+void add_orient_derived(vtkPointData* pd, const Snapshot& s, const SnapshotField& f, vtkIdType n) {
+  auto w = new_array("orient_eigenvalues", f.type, 3, n);
+  auto p = new_array("orient_principal", f.type, 3, n);
+  auto al = new_array("orient_alignment", f.type, 1, n);
+  const SnapshotField* has = s.find("has_orient");
+  for (vtkIdType i = 0; i < n; ++i) {
+    const OrientDerived d = orient_derived(f, has, std::size_t(i));
+    for (int c = 0; c < 3; ++c) {
+      w->SetComponent(i, c, d.w[c]);
+      p->SetComponent(i, c, d.p[c]);
+    }
+    al->SetComponent(i, 0, d.alignment);
+  }
+  pd->AddArray(w);
+  pd->AddArray(p);
+  pd->AddArray(al);
+}
+
 }  // namespace
 
 bool vtk_available() { return true; }
@@ -99,6 +119,7 @@ void write_vtp(const std::string& path, const Snapshot& s) {
     if (f.name == "orient" && f.ncomp == 6) {
       pd->AddArray(tensor_array(f, n));
       pd->AddArray(field_array("orient6", f, n));
+      add_orient_derived(pd, s, f, n);
     } else {
       pd->AddArray(field_array(f.name, f, n));
     }

@@ -97,4 +97,14 @@ FIBERSPH_INL bool restore_orientation(Sym3<Real>& a, double tol = orientation_to
   return corrected;
 }
 
+// One integration stage of the orientation, restored afterwards: out = restore(base + h da/dt).
+// The flow's own scheme (PHYSICS.md section 1) picks base and h: Verlet a+ = a- + 2 dt da/dt
+// (a + dt da/dt on its Euler steps); Symplectic a^ = a + dt/2 da/dt, a+ = a + dt da/dt^.
+// Returns whether restore_orientation() corrected the state (what engines count).
+template <class Real>
+FIBERSPH_INL bool advance_orientation(const Sym3<Real>& base, const Sym3<Real>& rate, double h, Sym3<Real>& out) {
+  out = base + Real(h) * rate;
+  return restore_orientation(out);
+}
+
 }  // namespace fsph

@@ -21,6 +21,25 @@ template <class Real> struct PhaseTable {
   int vgrad_correction;                  // 1: kernel-gradient corrected velocity gradient
   int two_d;
 };
+
+// Closure template argument of the orientation bodies when the fibre mks of a run use
+// different closures: the body then reads each mk's closure at run time.
+constexpr int kClosurePerMk = -1;
+
+// Per-fluid-mk fibre orientation (Folgar-Tucker, PHYSICS.md section 3): the parameters of each
+// fibre suspension, and which one each fluid mk carries. Used only by runs with fibres.
+template <class Real> struct OrientTable {
+  Real lambda[kMaxPhases];                // shape factor (r_e^2 - 1)/(r_e^2 + 1)
+  Real ci[kMaxPhases];                    // interaction coefficient C_I
+  signed char closure[kMaxPhases];        // Closure (physics/closures.h) of each suspension
+  signed char fibre_of_mk[kMaxPhaseMk];   // -1: the fluid mk carries no orientation
+  int vgrad_correction;                   // 1: kernel-gradient corrected velocity gradient (fluid neighbours)
+  int two_d;
+  FIBERSPH_INL int fibre_of(bool fluid, unsigned mk) const {
+    return fluid && mk < unsigned(kMaxPhaseMk) ? fibre_of_mk[mk] : -1;
+  }
+};
+
 enum DdtKind : int { kDdtNone = 0, kDdtMolteni = 1, kDdtFourtakas = 2, kDdtFourtakasFull = 3 };
 
 template <class Real> struct SphParams {
@@ -36,6 +55,7 @@ template <class Real> struct SphParams {
   Vec3<Real> ddt_g;  // rho0 g / B: hydrostatic part of Fourtakas' diffusion
   Vec3<Real> gravity;
   PhaseTable<Real> nn;  // used by kViscoNnLaminar / kViscoNnStress only
+  OrientTable<Real> orient;  // used by runs with fibres only
 };
 
 }  // namespace fsph

@@ -10,6 +10,8 @@
 
 #include "io/atomic_file.h"
 #include "particles/particle_view.h"
+#include "physics/closures.h"
+#include "physics/orientation.h"
 #include "physics/sph_params.h"
 #include "physics/time_step.h"
 
@@ -95,6 +97,23 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
                      {"phases", ph},
                      {"apparent_viscosity_seen_pa_s", {{"min", st.visc_max >= 0 ? st.visc_min : 0.0}, {"max", std::max(st.visc_max, 0.0)}}}};
     j["approximations"] = approx;
+  }
+  if (s.has_fibres()) {
+    nlohmann::json mks = nlohmann::json::array();
+    for (const auto& f : s.fibres)
+      mks.push_back({{"mkfluid", f.mkfluid}, {"closure", closure_name(Closure(f.closure))},
+                     {"aspectratio", f.aspectratio}, {"lambda", FolgarTuckerParams<double>::make(f.aspectratio, f.interaction).lambda},
+                     {"interaction", f.interaction},
+                     {"initial", {f.initial.xx, f.initial.yy, f.initial.zz, f.initial.xy, f.initial.xz, f.initial.yz}}});
+    // corrections: restore_orientation() calls that changed a state by more than round-off,
+    // summed over every update (Symplectic: predictor and corrector) of every fibre particle.
+    j["orientation"] = {{"corrections", c.orient_corrections},
+                        {"particles", s.orient_particles},
+                        {"updates", c.orient_updates},
+                        {"closure", s.orient_closure >= 0 ? closure_name(Closure(s.orient_closure)) : "per-mk"},
+                        {"closure_dispatch", s.orient_closure >= 0 ? "compile-time" : "run-time (per mk)"},
+                        {"velocity_gradient_correction", s.params.velocity_gradient_correction != 0},
+                        {"mks", mks}};
   }
   j["status"] = status;
   write_file_atomic(ctx.outdir + "/run.json", j.dump(2) + "\n");

@@ -14,6 +14,8 @@ struct EngineCounters {
   std::uint64_t excluded_domain = 0, excluded_rho = 0, excluded_nonfinite = 0;
   std::uint64_t dt_clamped = 0;     // steps whose dt was raised to DtMin
   std::uint64_t dt_limit[4] = {};  // how often each DtLimit decided the step
+  std::uint64_t orient_corrections = 0;  // runs with fibres: restore_orientation() corrections, all updates
+  std::uint64_t orient_updates = 0;      // orientation updates per particle (1 a step Verlet, 2 Symplectic)
   std::uint64_t excluded() const { return excluded_domain + excluded_rho + excluded_nonfinite; }
 };
 

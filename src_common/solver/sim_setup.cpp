@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "physics/closures.h"
 #include "physics/eos.h"
+#include "physics/orientation.h"
 #include "physics/rheology.h"
 #include "physics/sph_params.h"
 #include "particles/particle_view.h"
@@ -122,6 +124,43 @@ void setup_rheology(const CaseDef& c, SimSetup& s) {
                       "0 .. " + std::to_string(kMaxPhaseMk - 1));
 }
 
+// Fibre orientation (PHYSICS.md section 3): one suspension per fibres element, the initial
+// tensor of every fluid particle of its mk (zero elsewhere). Nothing at all without fibres.
+void setup_fibres(const CaseDef& c, SimSetup& s) {
+  if (c.fibres.empty()) return;
+  if (c.fibres.size() > std::size_t(kMaxPhases))
+    throw CaseError(c.file, c.fibres[kMaxPhases].line, "fibres", "",
+                    "more than " + std::to_string(kMaxPhases) + " fibre suspensions", "at most " + std::to_string(kMaxPhases) + " <fibres> elements");
+  for (const auto& f : c.fibres) {
+    if (f.mkfluid < 0 || f.mkfluid >= kMaxPhaseMk)
+      throw CaseError(c.file, f.line, "fibres", "mkfluid", "mkfluid " + std::to_string(f.mkfluid) + " is too large",
+                      "0 .. " + std::to_string(kMaxPhaseMk - 1));
+    FibreSetup fs;
+    fs.mkfluid = f.mkfluid;
+    fs.aspectratio = f.aspectratio;
+    fs.interaction = f.interaction;
+    Closure cl = Closure::ibof;
+    if (!closure_from_name(f.closure.c_str(), cl))
+      throw CaseError(c.file, f.line, "closure", "value", "unknown closure '" + f.closure + "'", "ibof, hybrid, quadratic, linear");
+    fs.closure = int(cl);
+    fs.initial = f.isotropic ? sym3_isotropic<double>() : load_sym3(f.initial);
+    restore_orientation(fs.initial);  // the reader accepts trace 1 to 1e-6: start from an exact state
+    s.fibres.push_back(fs);
+  }
+  s.orient_closure = s.fibres[0].closure;
+  for (const auto& f : s.fibres)
+    if (f.closure != s.orient_closure) s.orient_closure = -1;
+  s.orient.assign(s.pos.size(), Sym3<double>{0, 0, 0, 0, 0, 0});
+  for (std::size_t i = 0; i < s.pos.size(); ++i) {
+    if (s.kind[i] != kKindFluid) continue;
+    for (const auto& f : s.fibres)
+      if (f.mkfluid == s.mk[i]) {
+        s.orient[i] = f.initial;
+        ++s.orient_particles;
+      }
+  }
+}
+
 }  // namespace
 
 SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOverrides& o) {
@@ -197,6 +236,7 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
 
   if (k.rhopgradient == 2 || k.rhopgradient == 3) hydrostatic_densities(s, k.rhopgradient);
   setup_rheology(c, s);
+  setup_fibres(c, s);
   // The largest physical viscosity the run can see; DtIni and the automatic DtMin must not exceed
   // the viscous limit it sets (DualSPHysics' h/c0 assumes the acoustic limit dominates).
   double nu_max = p.visco_treatment == kViscoArtificial ? 0.0 : p.visco;
@@ -259,6 +299,11 @@ std::string describe(const SimSetup& s) {
     << " DtIni=" << s.dt_ini << " DtMin=" << s.dt_min << "\n"
     << "  domain [" << s.domain.min[0] << ", " << s.domain.min[1] << ", " << s.domain.min[2] << "] - ["
     << s.domain.max[0] << ", " << s.domain.max[1] << ", " << s.domain.max[2] << "]";
+  if (s.has_fibres()) {
+    o << "\n  fibre orientation: " << s.orient_particles << " fluid particles in " << s.fibres.size() << " mk(s), closure ";
+    for (std::size_t k = 0; k < s.fibres.size(); ++k)
+      o << (k ? ", " : "") << closure_name(Closure(s.fibres[k].closure)) << " (mk " << s.fibres[k].mkfluid << ")";
+  }
   return o.str();
 }
 

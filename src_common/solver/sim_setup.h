@@ -7,6 +7,7 @@
 
 #include "case/case_def.h"
 #include "case/generated_particles.h"
+#include "core/sym_tensor.h"
 #include "physics/particle_checks.h"
 
 namespace fsph {
@@ -25,6 +26,14 @@ struct PhaseLawSetup {
   double fibre_factor = 1;                            // Ghanbari & Karihaloo factor already in k
 };
 
+// The fibre suspension of one fluid mk (execution/special/fibres): what the orientation needs.
+struct FibreSetup {
+  int mkfluid = 0;
+  double aspectratio = 1, interaction = 0;
+  int closure = 0;  // Closure (physics/closures.h)
+  Sym3<double> initial{};
+};
+
 struct SimSetup {
   std::string case_name, case_file;
   int dim = 3;
@@ -37,6 +46,11 @@ struct SimSetup {
   Parameters params;
   int visco_kind = 1;  // ViscoKind actually run: ViscoTreatment, or 4/5 with non-Newtonian phases
   std::vector<PhaseLawSetup> phases;
+  // Fibre orientation (PHYSICS.md section 3); all empty for a case without fibres.
+  std::vector<FibreSetup> fibres;
+  int orient_closure = -1;         // the closure all fibre mks share, or -1 when they differ
+  std::size_t orient_particles = 0;  // fluid particles that carry an orientation tensor
+  bool has_fibres() const { return !fibres.empty(); }
   DomainBox domain{};
   std::vector<MotionObject> motions;
   // Initial state, boundary particles first.
@@ -45,6 +59,7 @@ struct SimSetup {
   std::vector<std::uint16_t> mk;
   std::vector<std::uint8_t> kind;
   std::vector<std::uint32_t> idp;
+  std::vector<Sym3<double>> orient;  // runs with fibres: a per particle (zero where its mk has none)
   std::size_t count(std::uint8_t k) const;
 };
 

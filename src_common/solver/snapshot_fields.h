@@ -1,11 +1,16 @@
 // The snapshot of an engine's host-side arrays (both engines write the same fields).
+// Runs with fibres add "orient" (6 comps a11 a22 a33 a12 a13 a23, zero on particles whose mk
+// carries no fibres) and "has_orient" (u8: 1 where the particle carries an orientation tensor).
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "core/sym_tensor.h"
 #include "io/snapshot.h"
 #include "physics/eos.h"
 #include "physics/particle_checks.h"
+#include "physics/sph_params.h"
+#include "particles/particle_view.h"
 
 namespace fsph {
 
@@ -13,13 +18,15 @@ template <class Real>
 Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d* pos_, const Vec3<Real>* vel_,
                         const Real* rho_, const std::uint16_t* mk_, const std::uint8_t* kind_,
                         const std::uint32_t* idp_, const std::uint8_t* excl_, const TaitEos<Real>& eos,
-                        const Real* visc_ = nullptr) {
+                        const Real* visc_ = nullptr, const Sym3<Real>* orient_ = nullptr,
+                        const signed char* fibre_of_mk = nullptr) {
   std::vector<std::uint32_t> idp;
   std::vector<Vec3d> pos;
   std::vector<Vec3<Real>> vel;
   std::vector<Real> rho, press, visc;
   std::vector<std::uint16_t> mk;
-  std::vector<std::uint8_t> kind;
+  std::vector<std::uint8_t> kind, has_orient;
+  std::vector<Sym3<Real>> orient;
   for (std::size_t i = 0; i < n; ++i) {
     if (excl_[i] != kKeep) continue;  // flagged in the last step: not part of the state any more
     idp.push_back(idp_[i]);
@@ -30,6 +37,11 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
     mk.push_back(mk_[i]);
     kind.push_back(kind_[i]);
     if (visc_) visc.push_back(visc_[i]);
+    if (orient_) {
+      const bool has = kind_[i] == kKindFluid && mk_[i] < kMaxPhaseMk && fibre_of_mk[mk_[i]] >= 0;
+      has_orient.push_back(has ? 1 : 0);
+      orient.push_back(has ? orient_[i] : Sym3<Real>{0, 0, 0, 0, 0, 0});
+    }
   }
   Snapshot sn;
   sn.time = t;
@@ -44,6 +56,11 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
   sn.fields.push_back(SnapshotField::make("mk", FieldType::u16, 1, mk));
   sn.fields.push_back(SnapshotField::make("kind", FieldType::u8, 1, kind));
   if (visc_) sn.fields.push_back(SnapshotField::make("visc", rt, 1, visc));  // apparent viscosity, Pa s
+  if (orient_) {
+    static_assert(sizeof(Sym3<Real>) == 6 * sizeof(Real), "Sym3 must be 6 packed components");
+    sn.fields.push_back(SnapshotField::make("orient", rt, 6, orient));
+    sn.fields.push_back(SnapshotField::make("has_orient", FieldType::u8, 1, has_orient));
+  }
   return sn;
 }
 

@@ -1,5 +1,6 @@
 // SphParams in the engine's precision from the run setup (shared by both engines).
 #pragma once
+#include "physics/orientation.h"
 #include "physics/sph_params.h"
 #include "solver/sim_setup.h"
 
@@ -28,6 +29,17 @@ template <class Real> SphParams<Real> sph_params_from_setup(const SimSetup& s) {
   p.nn.visco_bound_factor = Real(s.params.visco_bound_factor);
   p.nn.vgrad_correction = s.params.velocity_gradient_correction;
   p.nn.two_d = s.dim == 2;
+  for (int m = 0; m < kMaxPhaseMk; ++m) p.orient.fibre_of_mk[m] = -1;
+  for (std::size_t i = 0; i < s.fibres.size() && i < std::size_t(kMaxPhases); ++i) {
+    const FibreSetup& f = s.fibres[i];
+    const FolgarTuckerParams<double> ft = FolgarTuckerParams<double>::make(f.aspectratio, f.interaction);
+    p.orient.lambda[i] = Real(ft.lambda);
+    p.orient.ci[i] = Real(ft.ci);
+    p.orient.closure[i] = static_cast<signed char>(f.closure);
+    p.orient.fibre_of_mk[f.mkfluid] = static_cast<signed char>(i);
+  }
+  p.orient.vgrad_correction = s.params.velocity_gradient_correction;
+  p.orient.two_d = s.dim == 2;
   return p;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 
+#include "core/sym_tensor.h"
 #include "core/vec3.h"
 #include "particles/particle_view.h"
 
@@ -36,6 +37,14 @@ template <class Real> struct StateArrays {
   // Particle shifting only (else null).
   Vec3<Real>* gradc;  // concentration gradient
   Real* divr;         // divergence of position (free-surface test)
+  // Runs with fibres only (else null): orientation tensor a (zero on particles without fibres),
+  // its previous step (Verlet) or start of step (Symplectic), da/dt of the last interaction
+  // pass, and 1 where the last update's restore_orientation corrected it (summed by the stepper).
+  Sym3<Real>* orient;
+  Sym3<Real>* orientm1;
+  Sym3<Real>* orientpre;
+  Sym3<Real>* dorient;
+  std::uint32_t* orient_fix;
 
   FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind, mk, visc, tau}; }
 };

@@ -5,6 +5,7 @@
 #include "neighbours/cell_grid.h"
 #include "physics/integrators.h"
 #include "physics/interaction.h"
+#include "physics/orientation.h"
 #include "physics/particle_checks.h"
 #include "physics/shifting.h"
 #include "physics/strain_rate.h"
@@ -174,6 +175,75 @@ template <class Real> struct SymplecticCorrectBody {
       const Real r = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
       a.rho[i] = r < rho0 ? rho0 : r;
     }
+  }
+};
+
+// --- Fibre orientation (runs with fibres only; PHYSICS.md section 3) ---
+
+// da/dt (Folgar-Tucker) of every fluid particle whose mk carries fibres, from its velocity
+// gradient; zero elsewhere. Cl is the closure all fibre mks share (a Closure value), or
+// kClosurePerMk to read each particle's closure from the table at run time.
+template <class Real, class Kernel, int Cl> struct OrientRateBody {
+  StateArrays<Real> a;
+  CellGrid grid;
+  const unsigned* cell_begin;
+  const unsigned* cell_end;
+  SphParams<Real> p;
+  Kernel k;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    const int f = p.orient.fibre_of(a.kind[i] == kKindFluid, a.mk[i]);
+    if (f < 0) {
+      a.dorient[i] = Sym3<Real>{0, 0, 0, 0, 0, 0};
+      return;
+    }
+    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), grid, cell_begin, cell_end, p, k,
+                                                         p.orient.vgrad_correction != 0, p.orient.two_d != 0);
+    const FolgarTuckerParams<Real> ft{p.orient.lambda[f], p.orient.ci[f]};
+    if constexpr (Cl >= 0) a.dorient[i] = folgar_tucker_rhs<Closure(Cl)>(a.orient[i], L, ft);
+    else a.dorient[i] = folgar_tucker_rhs(Closure(p.orient.closure[f]), a.orient[i], L, ft);
+  }
+};
+
+// Verlet: a+ = a- + 2 dt da/dt, or a + dt da/dt on the Euler steps (as the velocity), restored.
+template <class Real> struct OrientVerletBody {
+  StateArrays<Real> a;
+  double dt;
+  bool euler;
+  OrientTable<Real> t;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (t.fibre_of(a.kind[i] == kKindFluid, a.mk[i]) < 0) {
+      a.orient_fix[i] = 0;
+      return;
+    }
+    const Sym3<Real> cur = a.orient[i];
+    Sym3<Real> next;
+    const bool fixed = euler ? advance_orientation(cur, a.dorient[i], dt, next)
+                             : advance_orientation(a.orientm1[i], a.dorient[i], 2 * dt, next);
+    a.orientm1[i] = cur;
+    a.orient[i] = next;
+    a.orient_fix[i] = fixed ? 1u : 0u;
+  }
+};
+
+template <class Real> struct OrientSaveStartBody {  // symplectic: a at the start of the step
+  StateArrays<Real> a;
+  FIBERSPH_INL void operator()(unsigned i) const { a.orientpre[i] = a.orient[i]; }
+};
+
+// Symplectic: a = restore(a_start + h da/dt), h = dt/2 (predictor) or dt (corrector, with the
+// rate evaluated at the predicted state).
+template <class Real> struct OrientSymplecticBody {
+  StateArrays<Real> a;
+  double h;
+  OrientTable<Real> t;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (t.fibre_of(a.kind[i] == kKindFluid, a.mk[i]) < 0) {
+      a.orient_fix[i] = 0;
+      return;
+    }
+    Sym3<Real> next;
+    a.orient_fix[i] = advance_orientation(a.orientpre[i], a.dorient[i], h, next) ? 1u : 0u;
+    a.orient[i] = next;
   }
 };
 

@@ -5,6 +5,9 @@
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
 //   double max_of(const Real* x, unsigned n);                        max(0, x[0..n))
+//   std::uint64_t sum_of(const std::uint32_t* x, unsigned n);        sum of x[0..n) (runs with fibres)
+// Runs with fibres also integrate the orientation tensor with the same scheme; a run without
+// them executes none of that code (one `if (orient_)` outside the loops).
 #pragma once
 #include <cmath>
 
@@ -21,7 +24,7 @@ template <class Real, class Backend> class Stepper {
  public:
   Stepper(const SimSetup& s, Backend& b)
       : s_(s), b_(b), motion_(s.motions), p_(sph_params_from_setup<Real>(s)), max_nu_(max_kinematic_viscosity(s)),
-        dt_pre_(s.dt_ini) {}
+        dt_pre_(s.dt_ini), orient_(s.has_fibres()) {}
 
   bool symplectic() const { return s_.params.step_algorithm == 2; }
   StepInfo step(double t) { return symplectic() ? step_symplectic(t) : step_verlet(t); }
@@ -47,8 +50,25 @@ template <class Real, class Backend> class Stepper {
       if (s_.params.shifting != 0)
         b_.for_each(a.n, ShiftSumsBody<Real, K>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k, s_.params.shifting});
     });
+    if (orient_) orient_rates();
     max_ace = std::sqrt(b_.max_of(a.ace2, a.n));
     max_viscdt = b_.max_of(a.viscdt, a.n);
+  }
+
+  // da/dt of the fibre particles at the state of this interaction pass.
+  void orient_rates() {
+    const StateArrays<Real> a = b_.arrays();
+    dispatch_orientation<Real>(s_.params.kernel, s_.orient_closure, [&](auto ktag, auto ctag) {
+      using K = typename decltype(ktag)::type;
+      const K k = K::make(s_.h, s_.dim);
+      b_.for_each(a.n, OrientRateBody<Real, K, decltype(ctag)::value>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k});
+    });
+  }
+
+  void count_orient_corrections() {
+    const StateArrays<Real> a = b_.arrays();
+    c_.orient_corrections += b_.sum_of(a.orient_fix, a.n);
+    ++c_.orient_updates;
   }
 
   StepInfo pick_dt(double max_ace, double max_viscdt) {
@@ -95,6 +115,10 @@ template <class Real, class Backend> class Stepper {
     if (euler) verlet_count_ = 0;
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
+    if (orient_) {
+      b_.for_each(a.n, OrientVerletBody<Real>{a, si.dt, euler, p_.orient});
+      count_orient_corrections();
+    }
     shift(si.dt);
     check();
     return si;
@@ -104,17 +128,26 @@ template <class Real, class Backend> class Stepper {
     b_.sort_cells();
     StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, SaveStartBody<Real>{a});
+    if (orient_) b_.for_each(a.n, OrientSaveStartBody<Real>{a});
     double ma, mv;
     rates(ma, mv);
     StepInfo si{dt_pre_, last_limit_};
     if (s_.params.dt_fixed > 0) si = {s_.params.dt_fixed, kDtFixed};
     move_boundaries(t, si.dt);
     b_.for_each(a.n, SymplecticPredictBody<Real>{a, si.dt, p_.eos.rho0});
+    if (orient_) {
+      b_.for_each(a.n, OrientSymplecticBody<Real>{a, 0.5 * si.dt, p_.orient});
+      count_orient_corrections();
+    }
     // Re-sort so the corrector sees exact neighbour lists at the predicted positions.
     b_.sort_cells();
     rates(ma, mv);
     a = b_.arrays();
     b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
+    if (orient_) {
+      b_.for_each(a.n, OrientSymplecticBody<Real>{a, si.dt, p_.orient});
+      count_orient_corrections();
+    }
     shift(si.dt);
     check();
     const StepInfo next = pick_dt(ma, mv);
@@ -131,6 +164,7 @@ template <class Real, class Backend> class Stepper {
   double dt_pre_;
   int last_limit_ = kDtCourant;
   int verlet_count_ = 0;
+  bool orient_;  // the case has fibres: integrate the orientation tensor
   EngineCounters c_;
 };
 

@@ -323,10 +323,10 @@ TEST(FibersphVtk, CsvHeaderAndValues) {
 
   const auto lines = split(slurp(dir / "csv/part_0001.csv"), '\n');
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_EQ(lines[0], "x,y,z,vx,vy,vz,rho,p,mk,fluid,idp,kind,a11,a22,a33,a12,a13,a23,visc");
+  EXPECT_EQ(lines[0], "x,y,z,vx,vy,vz,rho,p,mk,fluid,idp,kind,a11,a22,a33,a12,a13,a23,a1,a2,a3,px,py,pz,alignment,visc");
   for (std::size_t i = 0; i < 3; ++i) {
     const auto v = split(lines[i + 1], ',');
-    ASSERT_EQ(v.size(), 19u) << lines[i + 1];
+    ASSERT_EQ(v.size(), 26u) << lines[i + 1];
     auto num = [&](int col) { return std::strtod(v[std::size_t(col)].c_str(), nullptr); };
     for (int c = 0; c < 3; ++c) EXPECT_EQ(num(c), s1.find("pos")->get(i, c));  // f64 exact
     for (int c = 0; c < 3; ++c) EXPECT_EQ(float(num(3 + c)), float(s1.find("vel")->get(i, c)));  // f32 exact
@@ -337,7 +337,21 @@ TEST(FibersphVtk, CsvHeaderAndValues) {
     EXPECT_EQ(v[10], std::to_string(std::uint32_t(s1.find("idp")->get(i))));
     EXPECT_EQ(v[11], std::to_string(unsigned(s1.find("kind")->get(i))));
     for (int c = 0; c < 6; ++c) EXPECT_EQ(num(12 + c), s1.find("orient")->get(i, c));
-    EXPECT_EQ(float(num(18)), float(s1.find("visc")->get(i)));
+    // Derived from orient: eigenvalues largest first (sum = trace = 1), unit principal direction
+    // with a v = a1 v, alignment = a1.
+    EXPECT_GE(num(18), num(19));
+    EXPECT_GE(num(19), num(20));
+    EXPECT_NEAR(num(18) + num(19) + num(20), 1.0, 1e-12);
+    const double p[3] = {num(21), num(22), num(23)};
+    EXPECT_NEAR(p[0] * p[0] + p[1] * p[1] + p[2] * p[2], 1.0, 1e-12);
+    const SnapshotField* o = s1.find("orient");
+    const double a[3][3] = {{o->get(i, 0), o->get(i, 3), o->get(i, 4)},
+                            {o->get(i, 3), o->get(i, 1), o->get(i, 5)},
+                            {o->get(i, 4), o->get(i, 5), o->get(i, 2)}};
+    for (int r = 0; r < 3; ++r)
+      EXPECT_NEAR(a[r][0] * p[0] + a[r][1] * p[1] + a[r][2] * p[2], num(18) * p[r], 1e-12);
+    EXPECT_EQ(num(24), num(18));
+    EXPECT_EQ(float(num(25)), float(s1.find("visc")->get(i)));
   }
   EXPECT_EQ(split(lines[3], ',')[10], "14");
   EXPECT_EQ(split(lines[2], ',')[10], "4294967295");
@@ -402,6 +416,8 @@ TEST(FibersphVtk, VtpAndSeries) {
                            "array vel 3 float\n", "array rho 1 double\n", "array press 1 float\n",
                            "array mk 1 unsigned short\n", "array kind 1 unsigned char\n",
                            "array orient 9 double\n", "array orient6 6 double\n", "array visc 1 float\n",
+                           "array orient_eigenvalues 3 double\n", "array orient_principal 3 double\n",
+                           "array orient_alignment 1 double\n",
                            "array fluid 1 unsigned char\n"})
     EXPECT_NE(out.find(want), std::string::npos) << want << " not in:\n" << out;
 
