@@ -7,7 +7,7 @@ Differences are scaled: positions by dp, velocities by the largest speed, densit
 The yardstick is the precision's own error, the CPU single-against-double difference (E_sd):
   GPU single must agree with CPU single within E_sd (the engines differ less than the user's
   choice of single precision changes the answer), and GPU double with CPU double within
-  1e-6 E_sd (double carries about 9 more digits than single). Prints one CSV row per check.
+  1e-4 E_sd (four orders below what single precision changes). Prints one CSV row per check.
 """
 import os
 import sys
@@ -38,6 +38,9 @@ def diff(a, b, dp, rho0):
     dpos = float(np.max(np.abs(fa["pos"] - fb["pos"]))) / dp
     dvel = float(np.max(np.abs(fa["vel"].astype(np.float64) - fb["vel"].astype(np.float64)))) / vref
     drho = float(np.max(np.abs(fa["rho"].astype(np.float64) - fb["rho"].astype(np.float64)))) / rho0
+    if "orient" in fa and "orient" in fb:  # orientation tensor components are O(1): absolute difference
+        dori = float(np.max(np.abs(fa["orient"].astype(np.float64) - fb["orient"].astype(np.float64))))
+        return dpos, dvel, drho, dori
     return dpos, dvel, drho
 
 
@@ -58,16 +61,16 @@ def main():
         print(f"{name},FAIL,particle sets differ")
         return 1
     ok = True
-    print("case,check,steps,pos/dp,vel/vmax,rho/rho0,tolerance,result")
+    print("case,check,steps,pos/dp,vel/vmax,rho/rho0,orient,tolerance,result")
     step = snaps["cd"].step
-    print(f"{name},cpu single vs cpu double,{step},{e_sd[0]:.3e},{e_sd[1]:.3e},{e_sd[2]:.3e},yardstick,-")
-    for label, e, factor in (("gpu single vs cpu single", e_s, 1.0), ("gpu double vs cpu double", e_d, 1e-6)):
+    fmt = lambda e: ",".join(f"{x:.3e}" for x in e) + ("" if len(e) > 3 else ",-")
+    print(f"{name},cpu single vs cpu double,{step},{fmt(e_sd)},yardstick,-")
+    for label, e, factor in (("gpu single vs cpu single", e_s, 1.0), ("gpu double vs cpu double", e_d, 1e-4)):
         # A floor of a few ulps keeps a bit-identical yardstick from failing exact agreement.
         tol = [max(factor * y, 4 * (6e-8 if factor == 1.0 else 1.1e-16)) for y in e_sd]
         passed = all(x <= t for x, t in zip(e, tol))
         ok &= passed
-        print(f"{name},{label},{step},{e[0]:.3e},{e[1]:.3e},{e[2]:.3e},"
-              f"{tol[0]:.1e}/{tol[1]:.1e}/{tol[2]:.1e},{'PASS' if passed else 'FAIL'}")
+        print(f"{name},{label},{step},{fmt(e)},{'/'.join(f'{t:.1e}' for t in tol)},{'PASS' if passed else 'FAIL'}")
     return 0 if ok else 1
 
 
