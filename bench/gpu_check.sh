@@ -14,7 +14,7 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | 
 echo "== parity ($STEPS steps)"
 status=0
 : > "$OUT/parity.csv"
-for c in xml_cases/*_Def.xml; do
+for c in ${PARITY_CASES:-xml_cases/*_Def.xml}; do
   name=$(basename "$c" _Def.xml)
   for e in cpu gpu; do
     for p in single double; do
@@ -29,7 +29,7 @@ echo "== timings: 3-D dam break, ${TIME_STEPS:-200} steps"
 echo "dp,particles,precision,ns_per_particle_step,bytes_per_particle,step_seconds" | tee "$OUT/timings.csv"
 for dp in ${TIME_DPS:-0.0075 0.0045 0.0028 0.00175}; do
   for p in single ${TIME_DOUBLE:+double}; do
-    d="$W/bench_$dp_$p"
+    d="$W/bench_${dp}_${p}"
     rm -rf "$d"
     if $BIN/fibersph xml_cases/dambreak3d_Def.xml "$d" -gpu --precision $p --dp $dp --max-steps "${TIME_STEPS:-200}" \
          --tout 1e9 --quiet > "$W/bench_$dp.$p.log" 2>&1; then

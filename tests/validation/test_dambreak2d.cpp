@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -36,6 +37,8 @@ TEST(Validation, DamBreak2DFrontAgainstKoshizukaOka) {
   ASSERT_EQ(data.size(), 15u);
   RunOverrides ov;
   ov.tmax = 0.71;
+  // bench/dambreak2d_dp_study.sh reruns this test at other resolutions.
+  if (const char* dp = std::getenv("FIBERSPH_DAMBREAK_DP")) ov.dp = std::atof(dp);
   const test::CaseRun r = test::run_case("dambreak2d_koshizuka_Def.xml", ov, "dambreak2d");
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   std::vector<double> ts, xs;
