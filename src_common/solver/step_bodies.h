@@ -14,6 +14,15 @@
 
 namespace fsph {
 
+// What a body with a neighbour loop needs besides the arrays: cells, constants, kernel.
+template <class Real, class Kernel> struct Neighbours {
+  CellGrid grid;
+  const unsigned* cell_begin;
+  const unsigned* cell_end;
+  SphParams<Real> p;
+  Kernel k;
+};
+
 template <class Real> struct PressureBody {
   StateArrays<Real> a;
   TaitEos<Real> eos;
@@ -22,18 +31,14 @@ template <class Real> struct PressureBody {
 
 template <class Real, class Kernel, int Visco, int Ddt> struct InteractionBody {
   StateArrays<Real> a;
-  CellGrid grid;
-  const unsigned* cell_begin;
-  const unsigned* cell_end;
-  SphParams<Real> p;
-  Kernel k;
+  Neighbours<Real, Kernel> nb;
   FIBERSPH_INL void operator()(unsigned i) const {
     const InteractionResult<Real> r =
-        interaction_forces<Real, Kernel, Visco, Ddt>(i, a.view(), grid, cell_begin, cell_end, p, k);
+        interaction_forces<Real, Kernel, Visco, Ddt>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
     Vec3<Real> ace = r.ace;
     Real ace2 = 0;
     if (a.kind[i] == kKindFluid) {
-      ace += p.gravity;
+      ace += nb.p.gravity;
       ace2 = norm2(ace);
     }
     a.ace[i] = ace;
@@ -48,24 +53,20 @@ template <class Real, class Kernel, int Visco, int Ddt> struct InteractionBody {
 // non-Newtonian run, from its velocity gradient and the law of its phase.
 template <class Real, class Kernel, bool Stress> struct ViscosityBody {
   StateArrays<Real> a;
-  CellGrid grid;
-  const unsigned* cell_begin;
-  const unsigned* cell_end;
-  SphParams<Real> p;
-  Kernel k;
+  Neighbours<Real, Kernel> nb;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const int ph = a.kind[i] == kKindFluid && a.mk[i] < kMaxPhaseMk ? p.nn.phase_of_mk[a.mk[i]] : -1;
+    const int ph = a.kind[i] == kKindFluid && a.mk[i] < kMaxPhaseMk ? nb.p.nn.phase_of_mk[a.mk[i]] : -1;
     if (ph < 0) {  // boundary (takes the viscosity of the fluid it faces) or a Newtonian fluid
-      a.visc[i] = a.kind[i] == kKindFluid ? p.visco * a.rho[i] : Real(0);
-      a.nu[i] = a.kind[i] == kKindFluid ? p.visco : Real(0);
+      a.visc[i] = a.kind[i] == kKindFluid ? nb.p.visco * a.rho[i] : Real(0);
+      a.nu[i] = a.kind[i] == kKindFluid ? nb.p.visco : Real(0);
       if constexpr (Stress)
         for (int c = 0; c < 6; ++c) a.tau[6 * i + c] = Real(0);
       return;
     }
-    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), grid, cell_begin, cell_end, p, k,
-                                                         p.nn.vgrad_correction != 0, p.nn.two_d != 0);
+    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k,
+                                                         nb.p.nn.vgrad_correction != 0, nb.p.nn.two_d != 0);
     const StrainRate<Real> sr = deviatoric_strain_rate(L);
-    const Real mu = p.nn.law[ph].apparent_viscosity(sr.gdot);
+    const Real mu = nb.p.nn.law[ph].apparent_viscosity(sr.gdot);
     a.visc[i] = mu;
     a.nu[i] = mu / a.rho[i];
     if constexpr (Stress)
@@ -75,15 +76,11 @@ template <class Real, class Kernel, bool Stress> struct ViscosityBody {
 
 template <class Real, class Kernel> struct ShiftSumsBody {
   StateArrays<Real> a;
-  CellGrid grid;
-  const unsigned* cell_begin;
-  const unsigned* cell_end;
-  SphParams<Real> p;
-  Kernel k;
+  Neighbours<Real, Kernel> nb;
   int mode;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) return;
-    const ShiftSums<Real> s = shifting_sums<Real, Kernel>(i, a.view(), grid, cell_begin, cell_end, p, k, mode);
+    const ShiftSums<Real> s = shifting_sums<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k, mode);
     a.gradc[i] = s.gradc;
     a.divr[i] = s.divr;
   }
@@ -185,22 +182,18 @@ template <class Real> struct SymplecticCorrectBody {
 // kClosurePerMk to read each particle's closure from the table at run time.
 template <class Real, class Kernel, int Cl> struct OrientRateBody {
   StateArrays<Real> a;
-  CellGrid grid;
-  const unsigned* cell_begin;
-  const unsigned* cell_end;
-  SphParams<Real> p;
-  Kernel k;
+  Neighbours<Real, Kernel> nb;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const int f = p.orient.fibre_of(a.kind[i] == kKindFluid, a.mk[i]);
+    const int f = nb.p.orient.fibre_of(a.kind[i] == kKindFluid, a.mk[i]);
     if (f < 0) {
       a.dorient[i] = Sym3<Real>{0, 0, 0, 0, 0, 0};
       return;
     }
-    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), grid, cell_begin, cell_end, p, k,
-                                                         p.orient.vgrad_correction != 0, p.orient.two_d != 0);
-    const FolgarTuckerParams<Real> ft{p.orient.lambda[f], p.orient.ci[f]};
+    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k,
+                                                         nb.p.orient.vgrad_correction != 0, nb.p.orient.two_d != 0);
+    const FolgarTuckerParams<Real> ft{nb.p.orient.lambda[f], nb.p.orient.ci[f]};
     if constexpr (Cl >= 0) a.dorient[i] = folgar_tucker_rhs<Closure(Cl)>(a.orient[i], L, ft);
-    else a.dorient[i] = folgar_tucker_rhs(Closure(p.orient.closure[f]), a.orient[i], L, ft);
+    else a.dorient[i] = folgar_tucker_rhs(Closure(nb.p.orient.closure[f]), a.orient[i], L, ft);
   }
 };
 

@@ -40,15 +40,14 @@ template <class Real, class Backend> class Stepper {
                            [&](auto ktag, auto vtag, auto dtag) {
       using K = typename decltype(ktag)::type;
       constexpr int V = decltype(vtag)::value;
-      const K k = K::make(s_.h, s_.dim);
+      const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
       if constexpr (V == kViscoNnLaminar || V == kViscoNnStress) {
-        b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k});
+        b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, nb});
         max_nu_ = b_.max_of(a.nu, a.n) * std::max(1.0, s_.params.visco_bound_factor);
       }
-      b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value>{a, b_.grid(), b_.cell_begin(),
-                                                                            b_.cell_end(), p_, k});
+      b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value>{a, nb});
       if (s_.params.shifting != 0)
-        b_.for_each(a.n, ShiftSumsBody<Real, K>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k, s_.params.shifting});
+        b_.for_each(a.n, ShiftSumsBody<Real, K>{a, nb, s_.params.shifting});
     });
     if (orient_) orient_rates();
     max_ace = std::sqrt(b_.max_of(a.ace2, a.n));
@@ -60,8 +59,8 @@ template <class Real, class Backend> class Stepper {
     const StateArrays<Real> a = b_.arrays();
     dispatch_orientation<Real>(s_.params.kernel, s_.orient_closure, [&](auto ktag, auto ctag) {
       using K = typename decltype(ktag)::type;
-      const K k = K::make(s_.h, s_.dim);
-      b_.for_each(a.n, OrientRateBody<Real, K, decltype(ctag)::value>{a, b_.grid(), b_.cell_begin(), b_.cell_end(), p_, k});
+      const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
+      b_.for_each(a.n, OrientRateBody<Real, K, decltype(ctag)::value>{a, nb});
     });
   }
 
