@@ -24,8 +24,7 @@ int param_line(const Parameters& p, const std::string& key) {
   return it == p.raw.end() ? 0 : it->second.second;
 }
 
-double bound_value(const DomainBound& b, double def, double extent, bool is_min) {
-  (void)is_min;
+double bound_value(const DomainBound& b, double def, double extent) {
   switch (b.mode) {
     case DomainBound::Mode::absolute: return b.value;
     case DomainBound::Mode::default_percent: return def + b.value / 100.0 * extent;
@@ -267,8 +266,8 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
       s.domain.min[a] = lo[a] - 0.5 * s.dp;
       s.domain.max[a] = hi[a] + 0.5 * s.dp;
     } else {
-      s.domain.min[a] = bound_value(p.posmin[a], lo[a], ext, true);
-      s.domain.max[a] = bound_value(p.posmax[a], hi[a], ext, false);
+      s.domain.min[a] = bound_value(p.posmin[a], lo[a], ext);
+      s.domain.max[a] = bound_value(p.posmax[a], hi[a], ext);
     }
   }
   if (s.dim == 2) {  // particles stay on their plane; a y-extent of one dp keeps them inside
