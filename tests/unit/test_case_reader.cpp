@@ -10,8 +10,12 @@
 #include "case/case_reader.h"
 #include "case/particle_generator.h"
 #include "core/error.h"
+#include "case_test_helpers.h"
 
 using namespace fsph;
+using fsph::test::expect_error;
+using fsph::test::line_of;
+using fsph::test::replace_once;
 namespace fs = std::filesystem;
 
 namespace {
@@ -144,32 +148,6 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// 1-based line of the first line (after the leading comment) containing marker.
-int line_of(const std::string& text, const std::string& marker) {
-  std::istringstream in(text);
-  std::string l;
-  for (int n = 1; std::getline(in, l); ++n)
-    if (n > 1 && l.find(marker) != std::string::npos) return n;
-  return -1;
-}
-
-std::string replace_once(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  if (p != std::string::npos) s.replace(p, from.size(), to);
-  return s;
-}
-
-// Runs the reader and returns the CaseError it must throw.
-CaseError expect_error(const std::string& xml, const std::string& name) {
-  try {
-    read_case_string(xml, name);
-  } catch (const CaseError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no CaseError for " << name;
-  return CaseError(name, -1, "", "", "none");
-}
 
 }  // namespace
 
