@@ -1,6 +1,7 @@
 // Case reader: good cases (inline XML and the shipped xml_cases/) and broken ones, each of
 // which must give its own CaseError naming file, line, element, attribute and allowed values.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -329,7 +330,7 @@ TEST(CaseReader, PeriodicAndDeprecatedKeys) {
 }
 
 TEST(CaseReader, ReadsFileAndStripsName) {
-  const fs::path dir = fs::temp_directory_path() / "fsph_case_reader_test";
+  const fs::path dir = fs::temp_directory_path() / ("fsph_case_reader_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path f = dir / "CaseDemo_Def.xml";
   std::ofstream(f) << kGood;

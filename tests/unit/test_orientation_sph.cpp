@@ -20,6 +20,7 @@
 // has_orient = 0), mk 2 (hybrid, C_I = 0, isotropic start); two closures in one run exercise
 // the per-mk closure switch, the single-closure variants the compile-time closure.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <omp.h>
 
 #include <array>
@@ -81,7 +82,8 @@ struct SphRun {
 
 // Runs a case text on the CPU engine (one thread: these cases are a few hundred particles).
 SphRun run_text(const std::string& xml, const std::string& tag, bool double_precision = true, RunOverrides ov = {}) {
-  const fs::path dir = fs::temp_directory_path() / ("fibersph_orient_sph_" + tag);
+  // One folder per process: CTest runs tests of this file in parallel processes.
+  const fs::path dir = fs::temp_directory_path() / ("fibersph_orient_sph_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string file = (dir / "fibre_shear2d_Def.xml").string();

@@ -1,5 +1,7 @@
 // Runs a case in-process on the CPU engine into a fresh folder and returns its snapshots.
 #pragma once
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,7 +23,9 @@ struct CaseRun {
 inline CaseRun run_case(const std::string& case_rel, const RunOverrides& ov, const std::string& tag,
                         bool double_precision = true) {
   const std::string file = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel;
-  const std::string out = (std::filesystem::temp_directory_path() / ("fibersph_valid_" + tag)).string();
+  // One folder per process: CTest may run validation tests in parallel.
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("fibersph_valid_" + tag + "_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(out);
   const CaseDef c = read_case(file);
   const GeneratedParticles g = generate_particles(c, ov.dp);
