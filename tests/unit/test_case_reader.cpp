@@ -17,6 +17,7 @@ using namespace fsph;
 using fsph::test::expect_error;
 using fsph::test::line_of;
 using fsph::test::replace_once;
+using fsph::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
@@ -142,12 +143,6 @@ const char* kGood = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
 </case>
 )XML";
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 
 }  // namespace

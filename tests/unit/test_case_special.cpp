@@ -15,6 +15,7 @@ using namespace fsph;
 using fsph::test::expect_error;
 using fsph::test::line_of;
 using fsph::test::replace_once;
+using fsph::test::slurp;
 
 namespace {
 
@@ -93,12 +94,6 @@ const char* kSpecial = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
 </case>
 )XML";
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 // 1-based line of the nth line (after the leading one) containing marker; -1 if none.
 
