@@ -14,7 +14,7 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | 
 echo "== parity ($STEPS steps)"
 status=0
 : > "$OUT/parity.csv"
-for c in ${PARITY_CASES:-xml_cases/*_Def.xml}; do
+for c in ${PARITY_CASES-xml_cases/*_Def.xml}; do
   name=$(basename "$c" _Def.xml)
   for e in cpu gpu; do
     for p in single double; do
@@ -25,24 +25,53 @@ for c in ${PARITY_CASES:-xml_cases/*_Def.xml}; do
   python3 bench/parity.py "$name" "$W/$name/cpu_single" "$W/$name/cpu_double" "$W/$name/gpu_single" \
     "$W/$name/gpu_double" | tee -a "$OUT/parity.csv" || status=1
 done
+# The two formulations of the issue's targets, made from the case by switching its parameters.
+form_case() {  # form_case FORM -> path of the case file for that formulation
+  local f="$W/dambreak3d_$1_Def.xml" alg kern
+  case $1 in
+    verlet_cubic) alg=1 kern=1 ;;
+    symplectic_wendland) alg=2 kern=2 ;;
+  esac
+  sed -e "s/key=\"StepAlgorithm\" value=\"[0-9]\"/key=\"StepAlgorithm\" value=\"$alg\"/" \
+      -e "s/key=\"Kernel\" value=\"[0-9]\"/key=\"Kernel\" value=\"$kern\"/" xml_cases/dambreak3d_Def.xml > "$f"
+  echo "$f"
+}
 echo "== timings: 3-D dam break, ${TIME_STEPS:-200} steps"
-echo "dp,particles,precision,ns_per_particle_step,bytes_per_particle,step_seconds" | tee "$OUT/timings.csv"
-for dp in ${TIME_DPS:-0.0075 0.0045 0.0028 0.00175}; do
-  for p in single ${TIME_DOUBLE:+double}; do
-    d="$W/bench_${dp}_${p}"
-    rm -rf "$d"
-    if $BIN/fibersph xml_cases/dambreak3d_Def.xml "$d" -gpu --precision $p --dp $dp --max-steps "${TIME_STEPS:-200}" \
-         --tout 1e9 --quiet > "$W/bench_$dp.$p.log" 2>&1; then
-      python3 - "$d/run.json" "$dp" "$p" <<'PY' | tee -a "$OUT/timings.csv"
+echo "form,dp,particles,precision,ns_per_particle_step,bytes_per_particle,step_seconds" | tee "$OUT/timings.csv"
+for form in ${FORMS:-verlet_cubic symplectic_wendland}; do
+  c=$(form_case $form)
+  for dp in ${TIME_DPS:-0.0075 0.0045 0.0028 0.00175}; do
+    for p in single ${TIME_DOUBLE:+double}; do
+      d="$W/bench_${form}_${dp}_${p}"
+      rm -rf "$d"
+      if $BIN/fibersph "$c" "$d" -gpu --precision $p --dp $dp --max-steps "${TIME_STEPS:-200}" \
+           --tout 1e9 --quiet > "$W/bench_${form}_$dp.$p.log" 2>&1; then
+        python3 - "$d/run.json" "$form,$dp" "$p" <<'PY' | tee -a "$OUT/timings.csv"
 import json, sys
 j = json.load(open(sys.argv[1]))
-print(f"{sys.argv[2]},{j['particles']['total']},{sys.argv[3]},{j['ns_per_particle_step']:.2f},{j['bytes_per_particle']:.0f},{j['step_seconds']:.2f}")
+print(f"{sys.argv[2]},{j['particles']['total']},{sys.argv[3]},{j['ns_per_particle_step']:.3f},{j['bytes_per_particle']:.0f},{j['step_seconds']:.2f}")
 PY
-    else
-      echo "$dp,failed,$p"; tail -3 "$W/bench_$dp.$p.log"; status=1
-    fi
-    rm -rf "$d"
+      else
+        echo "$form,$dp,failed,$p"; tail -3 "$W/bench_${form}_$dp.$p.log"; status=1
+      fi
+      rm -rf "$d"
+    done
   done
+  # Where the time goes, at the profile resolution (every launch synchronised and timed).
+  if [ -n "${PROFILE_DP:-0.0045}" ]; then
+    d="$W/profile_$form"
+    FIBERSPH_PROFILE=1 $BIN/fibersph "$c" "$d" -gpu --precision single --dp "${PROFILE_DP:-0.0045}" \
+      --max-steps "${TIME_STEPS:-200}" --tout 1e9 --quiet > "$W/profile_$form.log" 2>&1 || status=1
+    cp "$d/run.json" "$OUT/profile_$form.json" 2>/dev/null
+    python3 - "$d/run.json" "$form" <<'PY' | tee -a "$OUT/profile.txt"
+import json, sys
+j = json.load(open(sys.argv[1]))
+n, steps = j['particles']['total'], j['steps']
+print(f"profile {sys.argv[2]}: {n} particles, {steps} steps, {j['ns_per_particle_step']:.3f} ns/particle/step (synchronised)")
+for e in j['profile']:
+    print(f"  {e['what']:<40s} {e['seconds'] * 1e9 / (n * steps):7.3f} ns  {100 * e['share_of_steps']:5.1f} %  {e['calls']} calls")
+PY
+  fi
 done
 cp "$W"/*.log "$OUT"/ 2>/dev/null | true
 exit $status

@@ -78,6 +78,14 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
   j["ns_per_particle_step"] = st.particle_steps ? st.step_wall * 1e9 / double(st.particle_steps) : 0.0;
   j["bytes_per_particle"] = e.bytes_per_particle();
   j["snapshots"] = st.snapshots;
+  const std::vector<ProfileEntry> prof = e.profile();
+  if (!prof.empty()) {
+    nlohmann::json pj = nlohmann::json::array();
+    for (const auto& x : prof)
+      pj.push_back({{"what", x.name}, {"seconds", x.seconds}, {"calls", x.calls},
+                    {"share_of_steps", st.step_wall > 0 ? x.seconds / st.step_wall : 0.0}});
+    j["profile"] = pj;
+  }
   j["dt"] = {{"min", st.steps ? st.dt_min_seen : 0.0}, {"max", st.dt_max_seen}, {"clamped_to_dtmin", c.dt_clamped},
              {"limited_by", {{"force", c.dt_limit[kDtForce]}, {"courant", c.dt_limit[kDtCourant]},
                              {"viscous", c.dt_limit[kDtViscous]}, {"fixed", c.dt_limit[kDtFixed]}}}};

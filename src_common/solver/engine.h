@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/snapshot.h"
+#include "solver/profile.h"
 #include "solver/sim_setup.h"
 
 namespace fsph {
@@ -37,6 +38,8 @@ class Engine {
   virtual std::size_t fluid_particles() const = 0;
   virtual EngineCounters counters() const = 0;
   virtual double bytes_per_particle() const = 0;
+  // Time per loop body and phase (empty unless FIBERSPH_PROFILE is set).
+  virtual std::vector<ProfileEntry> profile() const = 0;
 };
 
 struct EngineOptions {
