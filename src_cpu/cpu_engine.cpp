@@ -97,12 +97,13 @@ template <class Real> class CpuEngine final : public Engine {
     double b = 0;
     b += bytes(pos_) + bytes(vel_) + bytes(rho_) + bytes(press_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
     b += bytes(velm1_) + bytes(rhom1_) + bytes(pospre_) + bytes(velpre_) + bytes(rhopre_);
-    b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(ace2_) + bytes(key_) + bytes(perm_);
+    b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(key_) + bytes(perm_);
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
-    b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(orient_fix_);
+    b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(vgrad_) + bytes(orient_fix_);
     b += bytes(cell_begin_) + bytes(cell_end_);
     return b / n;
   }
+  std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     return build_snapshot(t, step, pos_.size(), pos_.data(), vel_.data(), rho_.data(), mk_.data(), kind_.data(),
                           idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr,
@@ -113,21 +114,27 @@ template <class Real> class CpuEngine final : public Engine {
   StateArrays<Real> arrays() {
     return {unsigned(pos_.size()), ptr(pos_), ptr(vel_), ptr(rho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
             ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(pospre_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
-            ptr(viscdt_), ptr(ace2_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
-            ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(orient_fix_)};
+            ptr(viscdt_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
+            ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
   const unsigned* cell_end() const { return cell_end_.data(); }
   template <class F> void for_each(unsigned n, const F& body) {
+    const double t0 = prof_.on() ? wall_now() : 0;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < long(n); ++i) body(unsigned(i));
+    if (prof_.on()) prof_.add(body_name(typeid(F)), wall_now() - t0);
   }
-  double max_of(const Real* x, unsigned n) {
+  template <class F> double max_over(unsigned n, const F& f) {
+    const double t0 = prof_.on() ? wall_now() : 0;
     double m = 0;
 #pragma omp parallel for schedule(static) reduction(max : m)
-    for (long i = 0; i < long(n); ++i)
-      if (double(x[i]) > m) m = double(x[i]);
+    for (long i = 0; i < long(n); ++i) {
+      const double x = double(f(unsigned(i)));
+      if (x > m) m = x;
+    }
+    if (prof_.on()) prof_.add("reduce: max", wall_now() - t0);
     return m;
   }
   std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
@@ -138,6 +145,7 @@ template <class Real> class CpuEngine final : public Engine {
   }
   // Counting sort by cell (stable), dropping excluded particles; rebuilds the cell ranges.
   void sort_cells() {
+    const double t0 = prof_.on() ? wall_now() : 0;
     const std::size_t n = pos_.size();
     const unsigned nc = grid_.ncells();
     key_.resize(n);
@@ -180,6 +188,7 @@ template <class Real> class CpuEngine final : public Engine {
     gather(orientm1_, perm_, tmp_orient_);
     gather(orientpre_, perm_, tmp_orient_);
     resize_rates(nkeep);
+    if (prof_.on()) prof_.add("sort_cells", wall_now() - t0);
   }
 
  private:
@@ -192,7 +201,6 @@ template <class Real> class CpuEngine final : public Engine {
     ace_.resize(n);
     arho_.resize(n);
     viscdt_.resize(n);
-    ace2_.resize(n);
     if (nn_) {  // recomputed by every interaction pass: resized, never gathered
       visc_.resize(n);
       nu_.resize(n);
@@ -204,11 +212,13 @@ template <class Real> class CpuEngine final : public Engine {
     }
     if (fibres_) {  // rewritten by every pass / update: resized, never gathered
       dorient_.resize(n);
+      vgrad_.resize(n);
       orient_fix_.resize(n);
     }
   }
 
   SimSetup s_;
+  ProfileTable prof_;
   Stepper<Real, CpuEngine> stepper_;
   CellGrid grid_{};
   std::size_t nfluid_ = 0;
@@ -216,9 +226,10 @@ template <class Real> class CpuEngine final : public Engine {
   std::uint64_t excluded_[4] = {};
   std::vector<Vec3d> pos_, pospre_, tmp_pos_;
   std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
+  std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;
   std::vector<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_, gradc_;
-  std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, visc_, nu_, tau_, divr_;
+  std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
   std::vector<std::uint8_t> kind_, excl_, tmp_u8_;
   std::vector<std::uint16_t> mk_, tmp_u16_;
   std::vector<std::uint32_t> idp_, tmp_u32_;

@@ -26,6 +26,13 @@ template <class T> class DeviceBuffer {
     }
     n_ = n;
   }
+  // Exactly n elements, contents discarded: frees the old storage before allocating.
+  void reset(std::size_t n) {
+    if (p_) FSPH_CUDA(cudaFree(p_));
+    p_ = nullptr;
+    n_ = cap_ = 0;
+    resize(n);
+  }
   void upload(const std::vector<T>& v) {
     resize(v.size());
     if (!v.empty()) FSPH_CUDA(cudaMemcpy(p_, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice));

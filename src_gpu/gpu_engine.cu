@@ -3,6 +3,9 @@
 // the Stepper, the bodies and the physics are the very code the CPU engine runs.
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
+#include <thrust/iterator/counting_iterator.h>
+
+#include <cuda/functional>
 
 #include <cstdint>
 
@@ -137,14 +140,13 @@ template <class Real> class GpuEngine final : public Engine {
   double bytes_per_particle() const override {
     double b = pos_.bytes() + vel_.bytes() + rho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
                excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pospre_.bytes() + velpre_.bytes() + rhopre_.bytes() +
-               ace_.bytes() + arho_.bytes() + viscdt_.bytes() + ace2_.bytes() + key_.bytes() + key_alt_.bytes() +
-               idx_.bytes() + idx_alt_.bytes() + cell_begin_.bytes() + tmp_pos_.bytes() +
-               tmp_vel_.bytes() + tmp_real_.bytes() + tmp_u8_.bytes() + tmp_u16_.bytes() + tmp_u32_.bytes() +
-               cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() + divr_.bytes() +
-               orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() + tmp_orient_.bytes() +
-               orient_fix_.bytes();
+               ace_.bytes() + arho_.bytes() + viscdt_.bytes() + key_.bytes() + perm_.bytes() + cell_begin_.bytes() +
+               scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
+               divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
+               vgrad_.bytes() + orient_fix_.bytes();
     return b / double(std::max(1u, n_));
   }
+  std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     const auto pos = pos_.download();
     const auto vel = vel_.download();
@@ -164,27 +166,34 @@ template <class Real> class GpuEngine final : public Engine {
   StateArrays<Real> arrays() {
     return {n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
             excl_.data(), velm1_.data(), rhom1_.data(), pospre_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
-            arho_.data(), viscdt_.data(), ace2_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
-            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), orient_fix_.data()};
+            arho_.data(), viscdt_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
+            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
   const unsigned* cell_end() const { return cell_begin_.data() + 1; }
   template <class F> void for_each(unsigned n, const F& body) {
     if (n == 0) return;
+    const double t0 = prof_start();
     for_each_kernel<<<blocks_for(n), kBlock>>>(n, body);
     FSPH_CUDA_LAUNCH();
+    prof_stop(body_name(typeid(F)), t0);
     pending_valid_ = false;
   }
-  double max_of(const Real* x, unsigned n) {
+  template <class F> double max_over(unsigned n, const F& f) {
     if (n == 0) return 0;
+    const double t0 = prof_start();
+    const thrust::counting_iterator<unsigned> first(0);
     std::size_t bytes = 0;
-    FSPH_CUDA(cub::DeviceReduce::Max(nullptr, bytes, x, max_d_.data(), int(n)));
+    FSPH_CUDA(cub::DeviceReduce::TransformReduce(nullptr, bytes, first, max_d_.data(), n, cuda::maximum<Real>{}, f,
+                                                 Real(0)));
     cub_tmp_.resize(bytes);
-    FSPH_CUDA(cub::DeviceReduce::Max(cub_tmp_.data(), bytes, x, max_d_.data(), int(n)));
+    FSPH_CUDA(cub::DeviceReduce::TransformReduce(cub_tmp_.data(), bytes, first, max_d_.data(), n, cuda::maximum<Real>{},
+                                                 f, Real(0)));
     Real m = 0;
     FSPH_CUDA(cudaMemcpy(&m, max_d_.data(), sizeof(Real), cudaMemcpyDeviceToHost));
-    return m > Real(0) ? double(m) : 0.0;
+    prof_stop("reduce: max", t0);
+    return double(m);
   }
   std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
     if (n == 0) return 0;
@@ -196,30 +205,36 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaMemcpy(&t, sum_d_.data(), sizeof t, cudaMemcpyDeviceToHost));
     return t;
   }
+  // Radix sort by cell key. The sort's inputs and CUB's temporary storage live in the scratch
+  // buffer that the gathers reuse afterwards, so sorting costs only the sorted keys and the
+  // permutation: this keeps the engine under 150 bytes per particle.
   void sort_cells() {
+    double t0 = prof_start();
     const unsigned n = n_, nc = grid_.ncells();
     key_.resize(n);
-    key_alt_.resize(n);
-    idx_.resize(n);
-    idx_alt_.resize(n);
+    perm_.resize(n);
     FSPH_CUDA(cudaMemset(counts_d_.data(), 0, 4 * sizeof(unsigned long long)));
     if (n) {
-      cell_keys_kernel<<<blocks_for(n), kBlock>>>(n, grid_, pos_.data(), excl_.data(), key_.data(), idx_.data(),
-                                                   counts_d_.data());
-      FSPH_CUDA_LAUNCH();
-      std::size_t bytes = 0;
       const int end_bit = end_bit_for(nc);
-      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, key_.data(), key_alt_.data(), idx_.data(),
-                                                idx_alt_.data(), int(n), 0, end_bit));
-      cub_tmp_.resize(bytes);
-      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(cub_tmp_.data(), bytes, key_.data(), key_alt_.data(), idx_.data(),
-                                                idx_alt_.data(), int(n), 0, end_bit));
+      const std::size_t words = align_up(std::size_t(n) * sizeof(unsigned));
+      std::size_t bytes = 0;
+      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, key_.data(), key_.data(), perm_.data(), perm_.data(),
+                                                int(n), 0, end_bit));
+      reserve_scratch(2 * words + bytes, n);
+      unsigned* key_in = reinterpret_cast<unsigned*>(scratch_.data());
+      unsigned* idx_in = reinterpret_cast<unsigned*>(scratch_.data() + words);
+      cell_keys_kernel<<<blocks_for(n), kBlock>>>(n, grid_, pos_.data(), excl_.data(), key_in, idx_in, counts_d_.data());
+      FSPH_CUDA_LAUNCH();
+      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(scratch_.data() + 2 * words, bytes, key_in, key_.data(), idx_in,
+                                                perm_.data(), int(n), 0, end_bit));
     }
     cell_begin_.resize(nc + 2);  // cell c spans [start[c], start[c + 1])
-    cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key_alt_.data(), cell_begin_.data());
+    cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key_.data(), cell_begin_.data());
     FSPH_CUDA_LAUNCH();
     unsigned long long counts[4];
     FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
+    prof_stop("sort: keys, radix sort, cell starts", t0);
+    t0 = prof_start();
     unsigned removed = 0;
     for (int r = 1; r < 4; ++r) {
       excluded_[r] += counts[r];
@@ -227,37 +242,57 @@ template <class Real> class GpuEngine final : public Engine {
     }
     nfluid_ -= removed;
     const unsigned nkeep = n - removed;
-    const unsigned* perm = idx_alt_.data();
-    gather(pos_, perm, nkeep, tmp_pos_);
-    gather(vel_, perm, nkeep, tmp_vel_);
-    gather(rho_, perm, nkeep, tmp_real_);
-    gather(kind_, perm, nkeep, tmp_u8_);
-    gather(mk_, perm, nkeep, tmp_u16_);
-    gather(idp_, perm, nkeep, tmp_u32_);
-    gather(excl_, perm, nkeep, tmp_u8_);
-    gather(velm1_, perm, nkeep, tmp_vel_);
-    gather(rhom1_, perm, nkeep, tmp_real_);
-    gather(pospre_, perm, nkeep, tmp_pos_);
-    gather(velpre_, perm, nkeep, tmp_vel_);
-    gather(rhopre_, perm, nkeep, tmp_real_);
-    gather(orient_, perm, nkeep, tmp_orient_);  // empty (skipped) without fibres
-    gather(orientm1_, perm, nkeep, tmp_orient_);
-    gather(orientpre_, perm, nkeep, tmp_orient_);
+    const unsigned* perm = perm_.data();
+    gather(pos_, perm, nkeep);
+    gather(vel_, perm, nkeep);
+    gather(rho_, perm, nkeep);
+    gather(kind_, perm, nkeep);
+    gather(mk_, perm, nkeep);
+    gather(idp_, perm, nkeep);
+    gather(excl_, perm, nkeep);
+    gather(velm1_, perm, nkeep);
+    gather(rhom1_, perm, nkeep);
+    gather(pospre_, perm, nkeep);
+    gather(velpre_, perm, nkeep);
+    gather(rhopre_, perm, nkeep);
+    gather(orient_, perm, nkeep);  // empty (skipped) without fibres
+    gather(orientm1_, perm, nkeep);
+    gather(orientpre_, perm, nkeep);
     n_ = nkeep;
     resize_rates(nkeep);
     for (auto& p : pending_) p = 0;
     pending_valid_ = true;
+    prof_stop("sort: gather arrays", t0);
   }
 
  private:
-  template <class T> void gather(DeviceBuffer<T>& v, const unsigned* perm, unsigned n, DeviceBuffer<T>& tmp) {
+  double prof_start() const {
+    if (!prof_.on()) return 0;
+    FSPH_CUDA(cudaDeviceSynchronize());
+    return wall_now();
+  }
+  void prof_stop(const std::string& what, double t0) {
+    if (!prof_.on()) return;
+    FSPH_CUDA(cudaDeviceSynchronize());
+    prof_.add(what, wall_now() - t0);
+  }
+  static std::size_t align_up(std::size_t b) { return (b + 255) / 256 * 256; }
+  // Scratch for n particles: at least `bytes`, and room for the largest gathered array.
+  void reserve_scratch(std::size_t bytes, unsigned n) {
+    const std::size_t elem = std::max(sizeof(Vec3d), fibres_ ? sizeof(Sym3<Real>) : std::size_t(0));
+    const std::size_t need = std::max(bytes, elem * n);
+    if (need > scratch_.size()) scratch_.reset(need);
+  }
+  // Sorted copy through the scratch buffer, written back in place (the array keeps its storage).
+  template <class T> void gather(DeviceBuffer<T>& v, const unsigned* perm, unsigned n) {
     if (v.empty()) return;
-    tmp.resize(n);
     if (n) {
-      gather_kernel<<<blocks_for(n), kBlock>>>(n, perm, v.data(), tmp.data());
+      T* tmp = reinterpret_cast<T*>(scratch_.data());
+      gather_kernel<<<blocks_for(n), kBlock>>>(n, perm, v.data(), tmp);
       FSPH_CUDA_LAUNCH();
+      FSPH_CUDA(cudaMemcpyAsync(v.data(), tmp, std::size_t(n) * sizeof(T), cudaMemcpyDeviceToDevice));
     }
-    v.swap(tmp);
+    v.resize(n);  // n never exceeds the old size: no reallocation
   }
   // Particles flagged in the last step and not yet removed by a sort.
   std::size_t pending_excluded() const {
@@ -277,7 +312,6 @@ template <class Real> class GpuEngine final : public Engine {
     ace_.resize(n);
     arho_.resize(n);
     viscdt_.resize(n);
-    ace2_.resize(n);
     if (nn_) {  // recomputed by every interaction pass: resized, never gathered
       visc_.resize(n);
       nu_.resize(n);
@@ -289,11 +323,13 @@ template <class Real> class GpuEngine final : public Engine {
     }
     if (fibres_) {  // rewritten by every pass / update: resized, never gathered
       dorient_.resize(n);
+      vgrad_.resize(n);
       orient_fix_.resize(n);
     }
   }
 
   SimSetup s_;
+  ProfileTable prof_;
   Stepper<Real, GpuEngine> stepper_;
   std::string device_;
   CellGrid grid_{};
@@ -303,14 +339,15 @@ template <class Real> class GpuEngine final : public Engine {
   std::uint64_t excluded_[4] = {};
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
-  DeviceBuffer<Vec3d> pos_, pospre_, tmp_pos_;
-  DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_, gradc_;
-  DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, ace2_, tmp_real_, max_d_, visc_, nu_, tau_, divr_;
-  DeviceBuffer<std::uint8_t> kind_, excl_, tmp_u8_, cub_tmp_;
-  DeviceBuffer<std::uint16_t> mk_, tmp_u16_;
-  DeviceBuffer<std::uint32_t> idp_, tmp_u32_, orient_fix_, sum_d_;
-  DeviceBuffer<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
-  DeviceBuffer<unsigned> key_, key_alt_, idx_, idx_alt_, cell_begin_;
+  DeviceBuffer<Vec3d> pos_, pospre_;
+  DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, gradc_;
+  DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
+  DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
+  DeviceBuffer<std::uint16_t> mk_;
+  DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;
+  DeviceBuffer<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_;
+  DeviceBuffer<Mat3<Real>> vgrad_;
+  DeviceBuffer<unsigned> key_, perm_, cell_begin_;  // sorted cell keys, sort permutation, cell starts
   DeviceBuffer<unsigned long long> counts_d_;
 };
 

@@ -35,22 +35,17 @@ template <class Real, class F> void dispatch_physics(int kernel, int visco, int 
   throw std::invalid_argument("Kernel must be 1 or 2");
 }
 
-// Runs with fibres: kernel and closure of the orientation rate. f is called as
-// f(KernelTag<K>, IntTag<Cl>), Cl a Closure value shared by every fibre mk, or kClosurePerMk
-// (closure < 0: the mks differ and the body reads each one's closure at run time).
-template <class Real, class F> void dispatch_orientation(int kernel, int closure, F&& f) {
-  auto with_kernel = [&](auto ktag) {
-    switch (closure) {
-      case int(Closure::ibof): return f(ktag, IntTag<int(Closure::ibof)>{});
-      case int(Closure::hybrid): return f(ktag, IntTag<int(Closure::hybrid)>{});
-      case int(Closure::quadratic): return f(ktag, IntTag<int(Closure::quadratic)>{});
-      case int(Closure::linear): return f(ktag, IntTag<int(Closure::linear)>{});
-      default: return f(ktag, IntTag<kClosurePerMk>{});
-    }
-  };
-  if (kernel == 1) return with_kernel(KernelTag<CubicKernel<Real>>{});
-  if (kernel == 2) return with_kernel(KernelTag<WendlandKernel<Real>>{});
-  throw std::invalid_argument("Kernel must be 1 or 2");
+// Runs with fibres: the closure of the orientation rate. f is called as f(IntTag<Cl>), Cl a
+// Closure value shared by every fibre mk, or kClosurePerMk (closure < 0: the mks differ and the
+// body reads each one's closure at run time).
+template <class F> void dispatch_closure(int closure, F&& f) {
+  switch (closure) {
+    case int(Closure::ibof): return f(IntTag<int(Closure::ibof)>{});
+    case int(Closure::hybrid): return f(IntTag<int(Closure::hybrid)>{});
+    case int(Closure::quadratic): return f(IntTag<int(Closure::quadratic)>{});
+    case int(Closure::linear): return f(IntTag<int(Closure::linear)>{});
+    default: return f(IntTag<kClosurePerMk>{});
+  }
 }
 
 }  // namespace fsph

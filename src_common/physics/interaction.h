@@ -13,12 +13,15 @@
 //     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
 //     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
 // Boundary particles (DBC) only integrate continuity, from fluid neighbours.
+// With Grad (runs with fibres) and a non-null grad, the same loop also sums the velocity
+// gradient of particle a (velocity_gradient.h).
 // Units: SI. r_ab = x_a - x_b, v_ab = v_a - v_b.
 #pragma once
 #include "core/hd.h"
 #include "neighbours/cell_grid.h"
 #include "particles/particle_view.h"
 #include "physics/sph_params.h"
+#include "physics/velocity_gradient.h"
 #include "physics/viscous_operator.h"
 
 namespace fsph {
@@ -29,10 +32,11 @@ template <class Real> struct InteractionResult {
   Real viscdt;
 };
 
-template <class Real, class Kernel, int Visco, int Ddt>
+template <class Real, class Kernel, int Visco, int Ddt, bool Grad = false>
 FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
                                                         const unsigned* cell_begin, const unsigned* cell_end,
-                                                        const SphParams<Real>& p, const Kernel& k) {
+                                                        const SphParams<Real>& p, const Kernel& k,
+                                                        VelGradSums<Real>* grad = nullptr) {
   const Vec3d pi = v.pos[i];
   const Vec3<Real> vi = v.vel[i];
   const Real rhoi = v.rho[i], pri = v.press[i];
@@ -50,6 +54,9 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     const Vec3<Real> dv = vi - v.vel[j];
     const Real dvdx = dot(dv, dx);
     const Real rhoj = v.rho[j];
+    if constexpr (Grad) {
+      if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, v.vel[j] - vi, fac * dx, dx);
+    }
     arho += mj * fac * dvdx;
     const Real dot_rr2 = dvdx / (r2 + p.eta2);
     viscdt = fmax2(viscdt, fabsr(p.h * dot_rr2));

@@ -41,40 +41,59 @@ template <class Real> FIBERSPH_INL bool invert3(const Mat3<Real>& a, Mat3<Real>&
   return true;
 }
 
+// The neighbour sums of L and B, shared by velocity_gradient() and by the interaction loop,
+// which accumulates them alongside the forces in runs with fibres (one neighbour loop, not two).
+template <class Real> struct VelGradSums {
+  Mat3<Real> L, B;
+  bool correct;
+  FIBERSPH_INL explicit VelGradSums(bool corrected) : L{}, B{}, correct(corrected) {}
+  // Neighbour b of a takes part (the corrected form uses fluid neighbours only).
+  FIBERSPH_INL bool uses(bool fluid_b) const { return fluid_b || !correct; }
+  // vol = V_b, dv = v_b - v_a, gw = gradW_ab, dx = x_a - x_b.
+  FIBERSPH_INL void add(Real vol, const Vec3<Real>& dv, const Vec3<Real>& gw, const Vec3<Real>& dx) {
+    const Real d[3] = {vol * dv.x, vol * dv.y, vol * dv.z};
+    const Real g[3] = {gw.x, gw.y, gw.z};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) L.m[r][c] += d[r] * g[c];
+    if (!correct) return;
+    const Real xb[3] = {-vol * dx.x, -vol * dx.y, -vol * dx.z};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) B.m[r][c] += xb[r] * g[c];
+  }
+  FIBERSPH_INL Mat3<Real> result(bool two_d) const {
+    if (!correct) return L;
+    Mat3<Real> b = B;
+    if (two_d) {
+      b.m[1][0] = b.m[1][2] = b.m[0][1] = b.m[2][1] = Real(0);
+      b.m[1][1] = Real(1);
+    }
+    Mat3<Real> binv;
+    if (!invert3(b, binv)) return L;  // too few neighbours to correct: keep the plain estimate
+    Mat3<Real> out{};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d) out.m[r][c] += L.m[r][d] * binv.m[d][c];
+    return out;
+  }
+};
+
 template <class Real, class Kernel>
 FIBERSPH_INL Mat3<Real> velocity_gradient(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
                                           const unsigned* cell_begin, const unsigned* cell_end,
                                           const SphParams<Real>& p, const Kernel& k, bool correct, bool two_d) {
   const Vec3d pi = v.pos[i];
   const Vec3<Real> vi = v.vel[i];
-  Mat3<Real> L{}, B{};
+  VelGradSums<Real> sums(correct);
   for_each_neighbour(g, cell_begin, cell_end, v.pos, pi, [&](unsigned j, const Vec3d& dxd, double r2d) {
     if (r2d >= double(p.support2) || j == i) return;
-    if (correct && v.kind[j] != kKindFluid) return;
+    const bool fluid_j = v.kind[j] == kKindFluid;
+    if (!sums.uses(fluid_j)) return;
     const Vec3<Real> dx = vcast<Real>(dxd);  // x_a - x_b
     const Real fac = k.fac(fsqrt(Real(r2d)));
-    const Real vol = (v.kind[j] == kKindFluid ? p.massfluid : p.massbound) / v.rho[j];
-    const Real gw[3] = {fac * dx.x, fac * dx.y, fac * dx.z};
-    const Real dv[3] = {v.vel[j].x - vi.x, v.vel[j].y - vi.y, v.vel[j].z - vi.z};
-    const Real xb[3] = {-dx.x, -dx.y, -dx.z};
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) {
-        L.m[a][c] += vol * dv[a] * gw[c];
-        B.m[a][c] += vol * xb[a] * gw[c];
-      }
+    const Real vol = (fluid_j ? p.massfluid : p.massbound) / v.rho[j];
+    sums.add(vol, v.vel[j] - vi, fac * dx, dx);
   });
-  if (!correct) return L;
-  if (two_d) {
-    B.m[1][0] = B.m[1][2] = B.m[0][1] = B.m[2][1] = Real(0);
-    B.m[1][1] = Real(1);
-  }
-  Mat3<Real> Binv;
-  if (!invert3(B, Binv)) return L;  // too few neighbours to correct: keep the plain estimate
-  Mat3<Real> out{};
-  for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c)
-      for (int d = 0; d < 3; ++d) out.m[a][c] += L.m[a][d] * Binv.m[d][c];
-  return out;
+  return sums.result(two_d);
 }
 
 }  // namespace fsph

@@ -5,6 +5,7 @@
 
 #include "core/sym_tensor.h"
 #include "core/vec3.h"
+#include "physics/velocity_gradient.h"
 #include "particles/particle_view.h"
 
 namespace fsph {
@@ -29,7 +30,6 @@ template <class Real> struct StateArrays {
   Vec3<Real>* ace;
   Real* arho;
   Real* viscdt;
-  Real* ace2;  // |dv/dt|^2 of fluid particles (0 elsewhere), for the force time step
   // Non-Newtonian runs only (else null).
   Real* visc;  // apparent dynamic viscosity, Pa s
   Real* nu;    // visc / rho of fluid particles (0 elsewhere), for the viscous time step
@@ -39,11 +39,13 @@ template <class Real> struct StateArrays {
   Real* divr;         // divergence of position (free-surface test)
   // Runs with fibres only (else null): orientation tensor a (zero on particles without fibres),
   // its previous step (Verlet) or start of step (Symplectic), da/dt of the last interaction
-  // pass, and 1 where the last update's restore_orientation corrected it (summed by the stepper).
+  // pass, the velocity gradient of the fibre particles (written by the interaction pass), and 1
+  // where the last update's restore_orientation corrected it (summed by the stepper).
   Sym3<Real>* orient;
   Sym3<Real>* orientm1;
   Sym3<Real>* orientpre;
   Sym3<Real>* dorient;
+  Mat3<Real>* vgrad;
   std::uint32_t* orient_fix;
 
   FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind, mk, visc, tau}; }

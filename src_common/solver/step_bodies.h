@@ -29,24 +29,38 @@ template <class Real> struct PressureBody {
   FIBERSPH_INL void operator()(unsigned i) const { a.press[i] = eos.pressure(a.rho[i]); }
 };
 
-template <class Real, class Kernel, int Visco, int Ddt> struct InteractionBody {
+// Grad (runs with fibres): also the velocity gradient of every fibre particle, into a.vgrad.
+template <class Real, class Kernel, int Visco, int Ddt, bool Grad> struct InteractionBody {
   StateArrays<Real> a;
   Neighbours<Real, Kernel> nb;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const InteractionResult<Real> r =
-        interaction_forces<Real, Kernel, Visco, Ddt>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
-    Vec3<Real> ace = r.ace;
-    Real ace2 = 0;
-    if (a.kind[i] == kKindFluid) {
-      ace += nb.p.gravity;
-      ace2 = norm2(ace);
+    VelGradSums<Real> g(nb.p.orient.vgrad_correction != 0);
+    const bool fibre = Grad && nb.p.orient.fibre_of(a.kind[i] == kKindFluid, a.mk[i]) >= 0;
+    const InteractionResult<Real> r = interaction_forces<Real, Kernel, Visco, Ddt, Grad>(
+        i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k, fibre ? &g : nullptr);
+    if constexpr (Grad) {
+      if (fibre) a.vgrad[i] = g.result(nb.p.orient.two_d != 0);
     }
-    a.ace[i] = ace;
-    // A non-finite rate excludes its particle after the step; it must not decide dt.
-    a.ace2[i] = ffinite(ace2) ? ace2 : Real(0);
+    a.ace[i] = a.kind[i] == kKindFluid ? r.ace + nb.p.gravity : r.ace;
     a.arho[i] = r.arho;
-    a.viscdt[i] = ffinite(r.viscdt) ? r.viscdt : Real(0);
+    a.viscdt[i] = r.viscdt;
   }
+};
+
+// Terms of the time-step reductions (Backend::max_over). A non-finite rate excludes its
+// particle after the step; it must not decide dt.
+template <class Real> struct FluidAce2 {  // |dv/dt|^2 of fluid particles, 0 elsewhere
+  StateArrays<Real> a;
+  FIBERSPH_INL Real operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) return Real(0);
+    const Real q = norm2(a.ace[i]);
+    return ffinite(q) ? q : Real(0);
+  }
+};
+
+template <class Real> struct FiniteValue {  // x[i], 0 where not finite
+  const Real* x;
+  FIBERSPH_INL Real operator()(unsigned i) const { return ffinite(x[i]) ? x[i] : Real(0); }
 };
 
 // Apparent viscosity (and, for the stress form, the stress) of every fluid particle of a
@@ -180,20 +194,19 @@ template <class Real> struct SymplecticCorrectBody {
 // da/dt (Folgar-Tucker) of every fluid particle whose mk carries fibres, from its velocity
 // gradient; zero elsewhere. Cl is the closure all fibre mks share (a Closure value), or
 // kClosurePerMk to read each particle's closure from the table at run time.
-template <class Real, class Kernel, int Cl> struct OrientRateBody {
+// da/dt of the fibre particles from the velocity gradient of the interaction pass.
+template <class Real, int Cl> struct OrientRateBody {
   StateArrays<Real> a;
-  Neighbours<Real, Kernel> nb;
+  OrientTable<Real> t;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const int f = nb.p.orient.fibre_of(a.kind[i] == kKindFluid, a.mk[i]);
+    const int f = t.fibre_of(a.kind[i] == kKindFluid, a.mk[i]);
     if (f < 0) {
       a.dorient[i] = Sym3<Real>{0, 0, 0, 0, 0, 0};
       return;
     }
-    const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k,
-                                                         nb.p.orient.vgrad_correction != 0, nb.p.orient.two_d != 0);
-    const FolgarTuckerParams<Real> ft{nb.p.orient.lambda[f], nb.p.orient.ci[f]};
-    if constexpr (Cl >= 0) a.dorient[i] = folgar_tucker_rhs<Closure(Cl)>(a.orient[i], L, ft);
-    else a.dorient[i] = folgar_tucker_rhs(Closure(nb.p.orient.closure[f]), a.orient[i], L, ft);
+    const FolgarTuckerParams<Real> ft{t.lambda[f], t.ci[f]};
+    if constexpr (Cl >= 0) a.dorient[i] = folgar_tucker_rhs<Closure(Cl)>(a.orient[i], a.vgrad[i], ft);
+    else a.dorient[i] = folgar_tucker_rhs(Closure(t.closure[f]), a.orient[i], a.vgrad[i], ft);
   }
 };
 
@@ -240,14 +253,16 @@ template <class Real> struct OrientSymplecticBody {
   }
 };
 
-// Wraps periodic axes and marks fluid particles that must be excluded.
+// Wraps periodic axes (fluid and moving boundaries: a plate sliding along a periodic axis
+// stays in the period) and marks fluid particles that must be excluded.
 template <class Real> struct CheckBody {
   StateArrays<Real> a;
   DomainBox domain;
   Real rho_min, rho_max;
   FIBERSPH_INL void operator()(unsigned i) const {
-    if (a.kind[i] != kKindFluid || a.excl[i] != kKeep) return;
+    if (a.kind[i] == kKindFixedBound || a.excl[i] != kKeep) return;
     a.pos[i] = wrap_periodic(a.pos[i], domain);
+    if (a.kind[i] != kKindFluid) return;
     a.excl[i] = check_fluid_particle(a.pos[i], a.vel[i], a.rho[i], domain, rho_min, rho_max);
   }
 };

@@ -4,7 +4,7 @@
 //   void sort_cells();                     sort by cell, drop excluded particles, rebuild ranges
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
-//   double max_of(const Real* x, unsigned n);                        max(0, x[0..n))
+//   template <class F> double max_over(unsigned n, const F& f);      max(0, f(0) .. f(n-1))
 //   std::uint64_t sum_of(const std::uint32_t* x, unsigned n);        sum of x[0..n) (runs with fibres)
 // Runs with fibres also integrate the orientation tensor with the same scheme; a run without
 // them executes none of that code (one `if (orient_)` outside the loops).
@@ -43,24 +43,23 @@ template <class Real, class Backend> class Stepper {
       const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
       if constexpr (V == kViscoNnLaminar || V == kViscoNnStress) {
         b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, nb});
-        max_nu_ = b_.max_of(a.nu, a.n) * std::max(1.0, s_.params.visco_bound_factor);
+        max_nu_ = b_.max_over(a.n, FiniteValue<Real>{a.nu}) * std::max(1.0, s_.params.visco_bound_factor);
       }
-      b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value>{a, nb});
+      if (orient_) b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value, true>{a, nb});
+      else b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value, false>{a, nb});
       if (s_.params.shifting != 0)
         b_.for_each(a.n, ShiftSumsBody<Real, K>{a, nb, s_.params.shifting});
     });
     if (orient_) orient_rates();
-    max_ace = std::sqrt(b_.max_of(a.ace2, a.n));
-    max_viscdt = b_.max_of(a.viscdt, a.n);
+    max_ace = std::sqrt(b_.max_over(a.n, FluidAce2<Real>{a}));
+    max_viscdt = b_.max_over(a.n, FiniteValue<Real>{a.viscdt});
   }
 
   // da/dt of the fibre particles at the state of this interaction pass.
   void orient_rates() {
     const StateArrays<Real> a = b_.arrays();
-    dispatch_orientation<Real>(s_.params.kernel, s_.orient_closure, [&](auto ktag, auto ctag) {
-      using K = typename decltype(ktag)::type;
-      const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
-      b_.for_each(a.n, OrientRateBody<Real, K, decltype(ctag)::value>{a, nb});
+    dispatch_closure(s_.orient_closure, [&](auto ctag) {
+      b_.for_each(a.n, OrientRateBody<Real, decltype(ctag)::value>{a, p_.orient});
     });
   }
 
