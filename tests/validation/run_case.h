@@ -22,7 +22,8 @@ struct CaseRun {
 
 inline CaseRun run_case(const std::string& case_rel, const RunOverrides& ov, const std::string& tag,
                         bool double_precision = true) {
-  const std::string file = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel;
+  // A case of xml_cases/, or any case file by absolute path.
+  const std::string file = case_rel[0] == '/' ? case_rel : std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel;
   // One folder per process: CTest may run validation tests in parallel.
   const std::string out =
       (std::filesystem::temp_directory_path() / ("fibersph_valid_" + tag + "_" + std::to_string(::getpid()))).string();
