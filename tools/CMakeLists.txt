@@ -20,3 +20,15 @@ if(FIBERSPH_HAVE_VTK)
 else()
   target_sources(fibersph-vtk PRIVATE vtk_writer_none.cpp)
 endif()
+
+# fibersph-measure: flow front and orientation bands from snapshots (tests/unit/test_measure.cpp).
+add_executable(fibersph-measure fibersph_measure_main.cpp fibersph_measure_front.cpp
+               fibersph_measure_orient.cpp fibersph_measure_io.cpp)
+target_link_libraries(fibersph-measure PRIVATE fsph_common)
+# The unit tests run it; fsph_unit_tests is defined later (tests/), hence the deferred call.
+function(fsph_measure_before_unit_tests)
+  if(TARGET fsph_unit_tests)
+    add_dependencies(fsph_unit_tests fibersph-measure)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL fsph_measure_before_unit_tests)
