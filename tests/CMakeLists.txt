@@ -22,3 +22,6 @@ if(VALID_SRC)
     FIBERSPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   gtest_discover_tests(fsph_validation_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
 endif()
+
+# Post-processing scripts run end to end (ParaView rendering).
+add_subdirectory(tools)
