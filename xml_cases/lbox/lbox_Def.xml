@@ -1,0 +1,114 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- L-box of the paper (PHYSICS.md section 4; Results of ../shared/seed): a box 40 cm long (x), 10 cm wide
+     (y), 30 cm high (z); a gate across it at x = 10 cm is lifted to leave a 10 cm opening above the bottom;
+     the gel behind the gate flows along +x. Given by the paper: the box, the opening, yield stress 440 Pa,
+     viscosity 1.5 Pa s, a water-based gel (density 1000 kg/m^3), fibres at 0.5 % volume fraction.
+     Assumed (not in the paper; each is a parameter of this file):
+     - reservoir length 10 cm (gate at x = 0.10 m) and fill height 25 cm: the paper's Fig. 2 shows a
+       reservoir about a quarter of the box long, filled below the rim;
+     - gate lifted at 1 m/s, i.e. fully open after 0.1 s (lifted by hand, quickly);
+     - fibre aspect ratio 50 (e.g. 25 mm x 0.5 mm synthetic fibres), C_I = 0.01 (a dilute suspension,
+       nf = 0.5 % of r = 50: phi r = 0.25, the semi-dilute range where C_I ~ 0.01 is usual), IBOF
+       closure, isotropic start (the gel was mixed);
+     - Papanastasiou m = 1 s and a viscosity cap of 0.05 m^2/s (50 Pa s): the explicit viscous time step
+       at the default dp costs (mu_pl + tau_y m)/rho; m = 1 s with the cap keeps the default run at a few
+       minutes on 2 cores. Both are approximations, reported in run.json: the unyielded gel creeps at
+       the capped viscosity instead of standing still.
+     The 32 cm mark is read from the back wall (x = 0). -->
+<case app="FiberSPH">
+    <casedef>
+        <constantsdef>
+            <lattice bound="1" fluid="1" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <rhopgradient value="2" comment="1:Rhop0, 2:Water column, 3:Max. water height" />
+            <hswl value="0" auto="true" />
+            <gamma value="7" />
+            <speedsystem value="0" auto="true" />
+            <coefsound value="10" />
+            <speedsound value="0" auto="true" />
+            <coefh value="1.0" />
+            <cflnumber value="0.2" />
+            <h value="0" auto="true" />
+            <b value="0" auto="true" />
+            <massbound value="0" auto="true" />
+            <massfluid value="0" auto="true" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.01" units_comment="metres (m)">
+                <pointmin x="-0.05" y="-0.05" z="-0.05" />
+                <pointmax x="0.45" y="0.15" z="0.45" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setdrawmode mode="full" />
+                    <setmkfluid mk="0" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0" y="0" z="0" />
+                        <size x="0.1" y="0.1" z="0.25" />
+                    </drawbox>
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>bottom | left | right | front | back</boxfill>
+                        <point x="0" y="0" z="0" />
+                        <size x="0.4" y="0.1" z="0.3" />
+                    </drawbox>
+                    <setmkbound mk="1" />
+                    <drawbox comment="the gate">
+                        <boxfill>solid</boxfill>
+                        <point x="0.1" y="0" z="0" />
+                        <size x="0.01" y="0.1" z="0.3" />
+                    </drawbox>
+                </mainlist>
+            </commands>
+        </geometry>
+        <motion>
+            <objreal ref="1">
+                <begin mov="1" start="0" />
+                <mvrect id="1" duration="0.1" comment="10 cm at 1 m/s, then it stays">
+                    <vel x="0" y="0" z="1" />
+                </mvrect>
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <parameters>
+            <parameter key="StepAlgorithm" value="2" comment="1:Verlet, 2:Symplectic" />
+            <parameter key="Kernel" value="2" comment="1:Cubic Spline, 2:Wendland" />
+            <parameter key="ViscoTreatment" value="3" comment="laminar; the phase gives the viscosity" />
+            <parameter key="Visco" value="0" />
+            <parameter key="ViscoBoundFactor" value="1" />
+            <parameter key="DensityDT" value="2" comment="Fourtakas" />
+            <parameter key="DensityDTvalue" value="0.1" />
+            <parameter key="TimeMax" value="1.0" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.05" units_comment="seconds" />
+            <parameter key="RhopOutMin" value="700" />
+            <parameter key="RhopOutMax" value="1300" />
+            <simulationdomain>
+                <posmin x="default" y="default" z="default" />
+                <posmax x="default" y="default" z="default + 50%" />
+            </simulationdomain>
+        </parameters>
+        <special>
+            <nnphases>
+                <phase mkfluid="0">
+                    <rhop value="1000" />
+                    <visco value="0.0015" comment="1.5 Pa s / 1000 kg/m^3" />
+                    <tau_yield value="0.44" comment="440 Pa / 1000 kg/m^3" />
+                    <HBP_m value="1" comment="assumed, see the header" />
+                    <HBP_n value="1" />
+                    <visco_max value="0.05" comment="assumed cap, see the header" />
+                </phase>
+            </nnphases>
+            <fibres mkfluid="0">
+                <volumefraction value="0.005" />
+                <aspectratio value="50" />
+                <interaction value="0.01" />
+                <closure value="ibof" />
+                <initial value="isotropic" />
+            </fibres>
+        </special>
+    </execution>
+</case>
