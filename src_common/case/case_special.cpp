@@ -183,7 +183,20 @@ void SpecialReader::fibres(const pugi::xml_node& n) {
   auto ar = need("aspectratio", "aspectratio > 1");
   s.aspectratio = value(ar);
   if (!(s.aspectratio > 1))
-    x_.fail(ar, "value", "aspectratio = " + x_.str(ar, "value") + " is out of range", "a number > 1 (length / diameter)");
+    x_.fail(ar, "value", "aspectratio = " + x_.str(ar, "value") + " is out of range",
+            "a number > 1 (length / diameter; the fibre viscosity factor is a slender-fibre result, with ln(2 r_e) "
+            "in its denominator)");
+  // Randomly oriented rigid rods pack at most to c r_e ~ 5.4 (random packings of long rods,
+  // Philipse 1996, random contact equation): beyond it neither Jeffery's rigid fibres nor the
+  // viscosity factor describe the mix. Up to r_e ~ 100 it never limits the 0-5 % of fibre concrete.
+  constexpr double kRandomPacking = 5.4;
+  if (s.volumefraction * s.aspectratio > kRandomPacking)
+    x_.fail(vf, "value",
+            "volumefraction = " + x_.str(vf, "value") + " with aspectratio = " + fmt(s.aspectratio) +
+                " gives c r_e = " + fmt(s.volumefraction * s.aspectratio) +
+                ", above the densest random packing of rigid fibres (c r_e = 5.4, Philipse 1996): no such "
+                "suspension exists for the orientation model and the viscosity factor to describe",
+            "volumefraction <= 5.4 / aspectratio = " + fmt(kRandomPacking / s.aspectratio));
   if (f.count("interaction")) {
     auto ci = f["interaction"];
     s.interaction = value(ci);

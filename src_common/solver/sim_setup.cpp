@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -160,6 +161,106 @@ void setup_fibres(const CaseDef& c, SimSetup& s) {
   }
 }
 
+// The fluid with the largest kinematic viscosity of the run (times ViscoBoundFactor), and where
+// the case sets it, for the viscous time-step limit and the messages about it.
+struct ViscositySource {
+  double nu = 0;  // m^2/s
+  std::string what, element;
+  int line = 0;
+};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+ViscositySource largest_viscosity(const CaseDef& c, const SimSetup& s) {
+  const Parameters& p = c.params;
+  ViscositySource v;
+  if (p.visco_treatment != kViscoArtificial && p.visco > 0)
+    v = {p.visco, "the laminar viscosity Visco = " + num(p.visco) + " m^2/s", "parameter", param_line(p, "Visco")};
+  for (const auto& l : s.phases) {
+    const double mu0 = l.n == 1 ? l.k + l.tau_y * l.m : 0.0;  // HB with n < 1: unbounded unless capped
+    const bool capped = l.mu_max > 0 && (mu0 == 0 || l.mu_max < mu0);
+    const double nu = (capped ? l.mu_max : mu0) / s.rho0;
+    if (!(nu > v.nu)) continue;
+    const std::string mk = "mkfluid " + std::to_string(l.mkfluid);
+    v.nu = nu;
+    if (capped)
+      v.what = "the viscosity cap visco_max of " + mk + " (" + num(l.mu_max) + " Pa s)";
+    else if (l.tau_y > 0)
+      v.what = "the zero-shear viscosity of " + mk + ", mu_pl + tau_y m = " + num(l.k) + " + " + num(l.tau_y) +
+               " x " + num(l.m) + " = " + num(mu0) + " Pa s";
+    else
+      v.what = "the viscosity of " + mk + ", " + num(mu0) + " Pa s";
+    if (!capped && l.fibre_factor != 1) v.what += " (with the fibre factor " + num(l.fibre_factor) + ")";
+    v.element = "fibres";
+    for (const auto& f : c.fibres)
+      if (f.mkfluid == l.mkfluid) v.line = f.line;
+    for (const auto& ph : c.nnphases)
+      if (ph.mkfluid == l.mkfluid) v.element = "phase", v.line = ph.line;
+  }
+  v.nu *= std::max(1.0, p.visco_bound_factor);
+  return v;
+}
+
+// Runs the explicit viscous step cannot make, refused before they start rather than found as a
+// blow-up. dt_visc = C_visc h^2 / nu_max is what a particle at rest (zero-shear viscosity) needs.
+void check_viscous_step(const CaseDef& c, const SimSetup& s, const ViscositySource& v, double dt_visc) {
+  const Parameters& p = c.params;
+  const std::string limit = "the explicit viscous time step " + num(dt_visc) + " s (" + num(p.visc_dt_coef) +
+                            " h^2 / nu, h = " + num(s.h) + " m, nu = " + num(v.nu) + " m^2/s) that " + v.what + " sets";
+  // A DtMin or DtFixed above dt_visc forces steps the explicit viscous term cannot take (seen: a
+  // 0.25 m Bingham column at DtMin = 4 dt_visc reached 38 m/s in 300 steps and reported "completed").
+  const std::pair<const char*, double> given[2] = {{"DtMin", p.dt_min}, {"DtFixed", p.dt_fixed}};
+  for (const auto& g : given)
+    if (g.second > dt_visc)
+      throw CaseError(c.file, param_line(p, g.first), "parameter", "value",
+                      std::string(g.first) + " = " + num(g.second) + " s exceeds " + limit +
+                          ": steps that long make the explicit viscous term unstable and the velocities grow without bound",
+                      std::string(g.first) + " <= " + num(dt_visc) + " s, or 0 (automatic)");
+  // Verlet's v+ = v- + 2 dt a is, for a viscous term, Richardson's scheme: unstable at any dt, only
+  // restarted by the Euler step every VerletSteps steps. For the stiffest viscous mode, taken as
+  // x = lambda dt = 8 nu dt / h^2 (x = 1 at the Morris limit, half of explicit Euler's x = 2), an
+  // Euler step leaves the growing root -(x + sqrt(1 + x^2)) an amplitude that it multiplies
+  // VerletSteps - 1 times per cycle. Dam break at dp 0.01 and VerletSteps 40: cycle gain 0.12 ran
+  // smooth, 1.3 marginal, 22 noisy, 9e3 reached 20-500 m/s with status "completed"; fibre_shear2d
+  // at VerletSteps 10 (gain 0.40) stays within 2 % of the series. Refused above 0.5.
+  if (p.step_algorithm == 1) {
+    const double dt = std::max(p.dt_fixed > 0 ? p.dt_fixed : std::min(s.cfl * s.h / s.c0, dt_visc), s.dt_min);
+    const double x = 8 * v.nu * dt / (s.h * s.h);
+    auto gain = [&](int n) {
+      const double r = std::sqrt(1 + x * x), z1 = r - x, z2 = x + r;
+      return (z1 - (1 - x)) / (z1 + z2) * std::pow(z2, n - 1);
+    };
+    if (gain(p.verlet_steps) > 0.5) {
+      int ok = 1;
+      while (ok < p.verlet_steps && gain(ok + 1) <= 0.5) ++ok;
+      throw CaseError(c.file, param_line(p, "StepAlgorithm"), "parameter", "value",
+                      "StepAlgorithm 1 (Verlet) with VerletSteps = " + std::to_string(p.verlet_steps) +
+                          " and steps up to " + num(dt) + " s: its leapfrog update v+ = v- + 2 dt a is unstable for "
+                          "a viscous term and only its Euler step restarts it; with nu = " + num(v.nu) + " m^2/s (" +
+                          v.what + ") the unstable mode grows by " + num(gain(p.verlet_steps)) +
+                          " per Euler cycle (limit 0.5), so the velocities grow without bound",
+                      ok > 1 ? "StepAlgorithm 2 (Symplectic), or VerletSteps <= " + std::to_string(ok)
+                             : std::string("StepAlgorithm 2 (Symplectic)"));
+    }
+  }
+  // More than 1e9 steps: over a day even at a GPU's per-step floor (~100 us for sort, reductions
+  // and launches), months on a CPU; no result would come back. --max-steps bounds a run itself.
+  constexpr double kMaxSteps = 1e9;
+  const double steps = s.time_max / dt_visc;
+  if (steps > kMaxSteps && !(s.max_steps >= 0 && double(s.max_steps) <= kMaxSteps)) {
+    const double mu_ok = p.visc_dt_coef * s.h * s.h * kMaxSteps / s.time_max * s.rho0 / std::max(1.0, p.visco_bound_factor);
+    throw CaseError(c.file, v.line, v.element, "",
+                    "TimeMax = " + num(s.time_max) + " s would take " + num(steps) + " steps of " + limit +
+                        ", more than the " + num(kMaxSteps) + " steps an explicit run can be given (over a day even on a GPU)",
+                    "a largest viscosity up to " + num(mu_ok) + " Pa s at this dp and TimeMax: lower HBP_m, tau_yield or "
+                    "visco, cap it with visco_max (an approximation, reported in run.json), or shorten TimeMax");
+  }
+}
+
 }  // namespace
 
 SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOverrides& o) {
@@ -238,16 +339,12 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
   setup_fibres(c, s);
   // The largest physical viscosity the run can see; DtIni and the automatic DtMin must not exceed
   // the viscous limit it sets (DualSPHysics' h/c0 assumes the acoustic limit dominates).
-  double nu_max = p.visco_treatment == kViscoArtificial ? 0.0 : p.visco;
-  for (const auto& l : s.phases) {
-    const double mu0 = l.n == 1 ? l.k + l.tau_y * l.m : 0.0;  // HB with n < 1: unbounded unless capped
-    nu_max = std::max(nu_max, (l.mu_max > 0 && (mu0 == 0 || l.mu_max < mu0) ? l.mu_max : mu0) / s.rho0);
-  }
-  nu_max *= std::max(1.0, p.visco_bound_factor);
-  if (nu_max > 0) {
-    const double dt_visc = p.visc_dt_coef * s.h * s.h / nu_max;
+  const ViscositySource vs = largest_viscosity(c, s);
+  if (vs.nu > 0) {
+    const double dt_visc = p.visc_dt_coef * s.h * s.h / vs.nu;
     if (!(p.dt_ini > 0)) s.dt_ini = std::min(s.dt_ini, dt_visc);
     if (!(p.dt_min > 0)) s.dt_min = std::min(s.dt_min, p.coef_dt_min * dt_visc);
+    check_viscous_step(c, s, vs, dt_visc);
   }
 
   // Simulation domain: particle bounding box, modified by simulationdomain.
