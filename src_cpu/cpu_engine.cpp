@@ -79,6 +79,7 @@ template <class Real> class CpuEngine final : public Engine {
   std::size_t active_particles() const override { return pos_.size(); }
   std::size_t fluid_particles() const override { return nfluid_ - pending_excluded(); }
   StepInfo step(double t) override { return stepper_.step(t); }
+  double max_fluid_speed() override { return stepper_.max_fluid_speed(); }
   EngineCounters counters() const override {
     EngineCounters c = stepper_.dt_counters();
     c.excluded_domain = excluded_[kOutOfDomain];

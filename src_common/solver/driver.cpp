@@ -18,6 +18,18 @@
 namespace fsph {
 namespace {
 
+constexpr std::uint64_t kSpeedCheckEvery = 10;  // steps between divergence checks of the speed
+
+const char* dt_limit_name(int l) {
+  switch (l) {
+    case kDtForce: return "force";
+    case kDtCourant: return "Courant";
+    case kDtViscous: return "viscous";
+    case kDtFixed: return "DtFixed";
+    default: return "DtMin";
+  }
+}
+
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_signal(int) { g_interrupted = 1; }
 
@@ -180,6 +192,19 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
     st.particle_steps += nact;
     st.dt_min_seen = std::min(st.dt_min_seen, si.dt);
     st.dt_max_seen = std::max(st.dt_max_seen, si.dt);
+    // A fluid faster than sound is no longer weakly compressible: the run is unstable (e.g. a
+    // time step beyond a stability limit), whatever its particles still look like.
+    if (st.steps % kSpeedCheckEvery == 0) {
+      const double vmax = e.max_fluid_speed();
+      if (!(vmax <= s.c0)) {
+        status = "diverged: the fastest fluid particle moves at " + std::to_string(vmax) +
+                 " m/s at t=" + std::to_string(st.t) + " s, faster than the speed of sound c0=" + std::to_string(s.c0) +
+                 " m/s (weak compressibility needs |v| << c0); the last step's dt=" + std::to_string(si.dt) +
+                 " s was decided by the " + dt_limit_name(si.limit) + " limit";
+        ok = false;
+        break;
+      }
+    }
     const EngineCounters c = e.counters();
     if (double(c.excluded()) > s.params.parts_out_max * double(nfluid0) || e.fluid_particles() == 0) {
       status = "diverged: " + std::to_string(c.excluded()) + " of " + std::to_string(nfluid0) +

@@ -58,6 +58,15 @@ template <class Real> struct FluidAce2 {  // |dv/dt|^2 of fluid particles, 0 els
   }
 };
 
+template <class Real> struct FluidSpeed2 {  // |v|^2 of fluid particles (non-finite: infinite)
+  StateArrays<Real> a;
+  FIBERSPH_INL Real operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid || a.excl[i] != kKeep) return Real(0);
+    const Real q = norm2(a.vel[i]);
+    return ffinite(q) ? q : Real(1e30);
+  }
+};
+
 template <class Real> struct FiniteValue {  // x[i], 0 where not finite
   const Real* x;
   FIBERSPH_INL Real operator()(unsigned i) const { return ffinite(x[i]) ? x[i] : Real(0); }

@@ -31,6 +31,11 @@ template <class Real, class Backend> class Stepper {
   // dt statistics (the backend adds the exclusion counts).
   const EngineCounters& dt_counters() const { return c_; }
   const SphParams<Real>& params() const { return p_; }
+  // Speed of the fastest fluid particle (a divergence check of the driver).
+  double max_fluid_speed() {
+    const StateArrays<Real> a = b_.arrays();
+    return std::sqrt(b_.max_over(a.n, FluidSpeed2<Real>{a}));
+  }
 
  private:
   void rates(double& max_ace, double& max_viscdt) {

@@ -34,6 +34,7 @@ inline CaseRun run_case(const std::string& case_rel, const RunOverrides& ov, con
   r.setup = make_setup(c, g, ov);
   EngineOptions eo;
   eo.double_precision = double_precision;
+  eo.threads = 1;  // CTest runs tests in parallel: one thread each, or they oversubscribe the cores
   auto e = make_cpu_engine(r.setup, eo);
   RunContext ctx{out, double_precision ? "double" : "single", 0, true};
   r.outcome = run_simulation(r.setup, *e, ctx);
