@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 # BIN: a prebuilt solver (the device machine: .devbin/fibersph), else build here. ENGINE: cpu|gpu.
 if [ -z "${BIN:-}" ]; then scripts/build.sh >/dev/null; BIN=./build/bin/fibersph; fi
 ENGINE=${ENGINE:-cpu}
+[ -d "$(dirname "$BIN")/lib" ] && export LD_LIBRARY_PATH="$(cd "$(dirname "$BIN")/lib" && pwd):${LD_LIBRARY_PATH:-}"
 RES=bench/results/fibre_cost.csv
 [ -f "$RES" ] || echo "date,machine,dp,particles,steps,closure,ns_per_particle_step_without,ns_per_particle_step_with,ratio" > "$RES"
 machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //;s/,/ /g'), $(nproc) cores"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # On the device machine: CPU/GPU parity for every case in xml_cases/, then GPU timings of the
 # 3-D dam break at about 0.2, 1, 4 and 16 M particles. Needs the binaries in .devbin/ (built
-# here with bench/prepare_device.sh). Prints a short table; full logs go to $OUT.
+# here with bench/prepare_device.sh). Prints a short table (CSV copies in $OUT; run logs in
+# /tmp/fsph_work). PARITY_CASES="" or PROFILE_DP="" skip those parts.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 BIN=.devbin
@@ -58,7 +59,7 @@ PY
     done
   done
   # Where the time goes, at the profile resolution (every launch synchronised and timed).
-  if [ -n "${PROFILE_DP:-0.0045}" ]; then
+  if [ -n "${PROFILE_DP-0.0045}" ]; then
     d="$W/profile_$form"
     FIBERSPH_PROFILE=1 $BIN/fibersph "$c" "$d" -gpu --precision single --dp "${PROFILE_DP:-0.0045}" \
       --max-steps "${TIME_STEPS:-200}" --tout 1e9 --quiet > "$W/profile_$form.log" 2>&1 || status=1
@@ -73,5 +74,4 @@ for e in j['profile']:
 PY
   fi
 done
-cp "$W"/*.log "$OUT"/ 2>/dev/null | true
 exit $status

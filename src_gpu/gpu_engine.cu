@@ -8,6 +8,7 @@
 #include <cuda/functional>
 
 #include <cstdint>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "device_buffer.cuh"
@@ -19,7 +20,13 @@
 namespace fsph {
 namespace {
 
-constexpr unsigned kBlock = 256;
+// Threads per block of the loop-body kernels: FIBERSPH_GPU_BLOCK (a benchmark knob), default 256.
+unsigned block_setting() {
+  const char* v = std::getenv("FIBERSPH_GPU_BLOCK");
+  const int b = v ? std::atoi(v) : 0;
+  return b == 64 || b == 128 || b == 256 || b == 512 || b == 1024 ? unsigned(b) : 256u;
+}
+const unsigned kBlock = block_setting();
 inline unsigned blocks_for(unsigned n) { return (n + kBlock - 1) / kBlock; }
 
 template <class F> __global__ void for_each_kernel(unsigned n, F body) {

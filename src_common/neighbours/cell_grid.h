@@ -1,4 +1,7 @@
-// Uniform grid of cells of side >= 2h over the simulation domain. Particles are sorted by
+// Uniform grid of cells of side >= 2h / reach over the simulation domain; a particle's
+// neighbours lie within `reach` cells of its own along each axis. reach 2 (cells of h) scans
+// 5^3 h^3 = 125 h^3 around a particle instead of 27 x 8 h^3 = 216 h^3 with reach 1 (cells of
+// 2h): 40 % fewer candidates for the same 4/3 pi (2h)^3 of real neighbours. Particles are sorted by
 // cell index so that the members of a cell are contiguous (coherent memory on CPU and GPU).
 // Periodic axes have an integer number of cells over the period; a neighbour found across
 // the period is shifted by it.
@@ -14,6 +17,7 @@ struct CellGrid {
   double period[3];  // domain length along each axis
   int n[3];          // cells per axis (1 along y in 2-D)
   int periodic[3];
+  int reach;         // cells scanned on each side
 
   FIBERSPH_INL unsigned ncells() const { return unsigned(n[0]) * unsigned(n[1]) * unsigned(n[2]); }
   FIBERSPH_INL int coord(double x, int a) const {
@@ -34,8 +38,8 @@ FIBERSPH_INL void for_each_neighbour(const CellGrid& g, const unsigned* cell_beg
   const int c0[3] = {g.coord(pi.x, 0), g.coord(pi.y, 1), g.coord(pi.z, 2)};
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = g.n[a] == 1 ? 0 : -1;
-    hi[a] = g.n[a] == 1 ? 0 : 1;
+    lo[a] = g.n[a] == 1 ? 0 : -g.reach;
+    hi[a] = g.n[a] == 1 ? 0 : g.reach;
   }
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     int cz = c0[2] + dz;

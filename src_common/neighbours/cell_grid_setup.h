@@ -2,6 +2,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -10,9 +11,21 @@
 
 namespace fsph {
 
-inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim) {
+// Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1 or 2, a benchmark knob),
+// default 2. A periodic axis too short for 2 reach + 1 cells falls back to reach 1.
+inline int cell_reach_setting() {
+  const char* v = std::getenv("FIBERSPH_CELL_REACH");
+  if (v && std::string(v) == "1") return 1;
+  return 2;
+}
+
+inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach = cell_reach_setting()) {
+  for (int a = 0; a < 3 && reach > 1; ++a)
+    if (d.periodic[a] && !(dim == 2 && a == 1) && std::floor((d.max[a] - d.min[a]) * reach / (2 * h)) < 2 * reach + 1)
+      reach = 1;
   CellGrid g{};
-  const double cell = 2 * h;
+  g.reach = reach;
+  const double cell = 2 * h / reach;
   for (int a = 0; a < 3; ++a) {
     const double L = d.max[a] - d.min[a];
     g.origin[a] = d.min[a];
@@ -27,7 +40,7 @@ inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim) {
       g.n[a] = int(std::floor(L / cell));
       if (g.n[a] < 3)
         throw std::runtime_error(std::string("periodic axis ") + "xyz"[a] + " is " + std::to_string(L) +
-                                 " m long; it must hold at least 3 cells of 2h = " + std::to_string(cell) + " m");
+                                 " m long; it must hold at least 3 cells of 2h = " + std::to_string(2 * h) + " m");
     } else {
       g.n[a] = std::max(1, int(std::ceil(L / cell)));
     }

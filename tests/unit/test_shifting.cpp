@@ -16,7 +16,7 @@ struct Block {
   std::vector<double> rho, press;
   std::vector<std::uint8_t> kind;
   unsigned begin = 0, end = 0;
-  CellGrid grid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}};
+  CellGrid grid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1};
   SphParams<double> p{};
   ParticleView<double> view() const {
     return {unsigned(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), kind.data(), nullptr, nullptr, nullptr};

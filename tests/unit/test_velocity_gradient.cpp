@@ -40,7 +40,7 @@ Lattice make_lattice(int n, int dim, double dp, const double G[3][3]) {
   l.press.assign(l.pos.size(), 0.0);
   l.kind.assign(l.pos.size(), kKindFluid);
   l.end = unsigned(l.pos.size());
-  l.grid = CellGrid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}};
+  l.grid = CellGrid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1};
   l.p.support2 = 1e300;  // set by the caller
   l.p.massfluid = 1000.0 * (dim == 3 ? dp * dp * dp : dp * dp);
   return l;
