@@ -23,12 +23,12 @@ for closure in ${CLOSURES:-ibof linear}; do
   # Alternating runs, best of REPS each: one slow run (a busy machine) must not decide the ratio.
   a=1e30; b=1e30
   for rep in $(seq "${REPS:-3}"); do
-    "$BIN" xml_cases/dambreak3d_Def.xml "$W/a" -$ENGINE --dp "$DP" --max-steps "$STEPS" --tout 1e9 --quiet 2>/dev/null
-    "$BIN" "$W/fibres_Def.xml" "$W/b" -$ENGINE --dp "$DP" --max-steps "$STEPS" --tout 1e9 --quiet 2>/dev/null
+    "$BIN" xml_cases/dambreak3d_Def.xml "$W/a" -$ENGINE ${THREADS:+--threads $THREADS} --dp "$DP" --max-steps "$STEPS" --tout 1e9 --quiet 2>/dev/null
+    "$BIN" "$W/fibres_Def.xml" "$W/b" -$ENGINE ${THREADS:+--threads $THREADS} --dp "$DP" --max-steps "$STEPS" --tout 1e9 --quiet 2>/dev/null
     read -r ta n <<< "$(ns "$W/a")"; read -r tb _ <<< "$(ns "$W/b")"
     a=$(python3 -c "print(min($a, $ta))"); b=$(python3 -c "print(min($b, $tb))")
     rm -rf "$W/a" "$W/b"
   done
-  row="$(date +%F),$machine ($ENGINE),$DP,$n,$STEPS,$closure,$(printf %.1f "$a"),$(printf %.1f "$b"),$(python3 -c "print(f'{$b/$a:.3f}')")"
+  row="$(date +%F),$machine ($ENGINE${THREADS:+ $THREADS thread(s)}),$DP,$n,$STEPS,$closure,$(printf %.1f "$a"),$(printf %.1f "$b"),$(python3 -c "print(f'{$b/$a:.3f}')")"
   echo "$row" | tee -a "$RES"
 done
