@@ -8,6 +8,7 @@
 
 #include "case/case_reader.h"
 #include "core/error.h"
+#include "test_files.h"
 
 namespace fsph::test {
 
@@ -25,13 +26,6 @@ inline std::string replace_once(std::string s, const std::string& from, const st
   EXPECT_NE(p, std::string::npos) << from;
   if (p != std::string::npos) s.replace(p, from.size(), to);
   return s;
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // Runs the reader and returns the CaseError it must throw.

@@ -3,6 +3,8 @@
 // across y and z give hand-computed means and eigenvalues; bad input exits with code 1.
 #include <gtest/gtest.h>
 
+#include "test_files.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,27 +30,8 @@ namespace {
 const std::string kTool = FIBERSPH_BIN_DIR "/fibersph-measure";
 constexpr double kDp = 0.01;
 
-struct TempDir {  // a fresh folder per test, removed afterwards
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() / ("fsph_measure_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::TempDir;
+using test::slurp;
 
 struct Result {
   int code;
@@ -129,7 +112,7 @@ Particles front_block(double shift) {
 }  // namespace
 
 TEST(MeasureFront, IgnoresSprayAndGivesCentralDifferenceSpeed) {
-  TempDir dir;
+  TempDir dir("fsph_measure");
   const double t[3] = {0.0, 0.1, 0.3}, shift[3] = {0.0, 0.05, 0.08};
   for (int n = 0; n < 3; ++n) front_block(shift[n]).write(snapshot_path(dir.path.string(), n), t[n], false);
   const std::string outdir = "'" + dir.path.string() + "'";
@@ -169,7 +152,7 @@ TEST(MeasureFront, IgnoresSprayAndGivesCentralDifferenceSpeed) {
 }
 
 TEST(MeasureFront, SpacingFromOptionWhenSnapshotHasNone) {
-  TempDir dir;
+  TempDir dir("fsph_measure");
   front_block(0).write(dir / "part_0000.fsph", 0.0, false, /*with_dp=*/false);
   const std::string outdir = "'" + dir.path.string() + "'";
   Result r = run_tool("front " + outdir, dir);
@@ -258,7 +241,7 @@ void expect_band(const std::map<std::string, Band>& got, const std::string& name
 }  // namespace
 
 TEST(MeasureOrient, BandMeansAndEigenvaluesMatchHandValues) {
-  TempDir dir;
+  TempDir dir("fsph_measure");
   band_block(true).write(dir / "part_0000.fsph", 0.0, true);
   band_block(false).write(dir / "part_0001.fsph", 1.0, true);
   const std::string outdir = "'" + dir.path.string() + "'";
@@ -325,7 +308,7 @@ TEST(MeasureOrient, BandMeansAndEigenvaluesMatchHandValues) {
 }
 
 TEST(MeasureErrors, OneLineMessageAndExitCodeOne) {
-  TempDir dir;
+  TempDir dir("fsph_measure");
   const std::string outdir = "'" + dir.path.string() + "'";
   auto expect_error = [&](const std::string& args, const std::string& needle) {
     SCOPED_TRACE(args);

@@ -43,6 +43,7 @@
 #include "physics/ode_rk45.h"
 #include "physics/orientation.h"
 #include "solver/driver.h"
+#include "test_files.h"
 
 using namespace fsph;
 namespace fs = std::filesystem;
@@ -53,12 +54,7 @@ const std::string kCase = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/fibre_s
 // The case's flow: body force, kinematic viscosity, gap, particle spacing.
 constexpr double kF = 0.16, kNu = 1e-4, kH = 0.01, kDp = 0.0005;
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 // The case file with each edit (from -> to, each must occur once) applied.
 std::string case_text(const std::vector<std::pair<std::string, std::string>>& edits) {

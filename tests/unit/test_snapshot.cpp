@@ -2,6 +2,8 @@
 // and the fibersph-vtk converter run as a program.
 #include <gtest/gtest.h>
 
+#include "test_files.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,29 +25,8 @@ using namespace fsph;
 
 namespace {
 
-// A fresh folder per test, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("fsph_snap_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::TempDir;
+using test::slurp;
 
 void spit(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
@@ -122,7 +103,7 @@ std::string read_error(const std::string& path) {
 }  // namespace
 
 TEST(Snapshot, RoundTripEveryFieldType) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   const Snapshot s = sample(4);
   write_snapshot(dir / "part_0000.fsph", s);
   const Snapshot r = read_snapshot(dir / "part_0000.fsph");
@@ -140,7 +121,7 @@ TEST(Snapshot, RoundTripEveryFieldType) {
 }
 
 TEST(Snapshot, RoundTripExactTimes) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   for (double t : {0.0, 0.1, 1.0 / 3.0, 1e-300, 12345.678901234567, std::numeric_limits<double>::denorm_min()}) {
     Snapshot s = sample(1, t);
     write_snapshot(dir / "part_0001.fsph", s);
@@ -149,7 +130,7 @@ TEST(Snapshot, RoundTripExactTimes) {
 }
 
 TEST(Snapshot, EmptySnapshot) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   const Snapshot s = sample(0);
   write_snapshot(dir / "part_0000.fsph", s);
   expect_same(s, read_snapshot(dir / "part_0000.fsph"));
@@ -159,7 +140,7 @@ TEST(Snapshot, EmptySnapshot) {
 }
 
 TEST(Snapshot, TruncatedAtEveryOffsetIsRejected) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   write_snapshot(dir / "whole.fsph", sample(3));
   const std::string bytes = slurp(dir / "whole.fsph");
   ASSERT_GT(bytes.size(), 100u);
@@ -172,7 +153,7 @@ TEST(Snapshot, TruncatedAtEveryOffsetIsRejected) {
 }
 
 TEST(Snapshot, BadMagicVersionAndSizesAreRejected) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   write_snapshot(dir / "good.fsph", sample(2));
   const std::string good = slurp(dir / "good.fsph");
   const std::string p = dir / "bad.fsph";
@@ -212,7 +193,7 @@ TEST(Snapshot, BadMagicVersionAndSizesAreRejected) {
 }
 
 TEST(Snapshot, WriteRejectsInconsistentData) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   Snapshot s = sample(2);
   s.fields[1].data.pop_back();
   EXPECT_THROW(write_snapshot(dir / "part_0000.fsph", s), std::runtime_error);
@@ -229,7 +210,7 @@ TEST(Snapshot, WriteRejectsInconsistentData) {
 }
 
 TEST(AtomicFile, ReplacesWholeAndLeavesNoTemp) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   const std::string p = dir / "out.txt";
   write_file_atomic(p, std::string(10000, 'a'));
   write_file_atomic(p, "short");
@@ -241,7 +222,7 @@ TEST(AtomicFile, ReplacesWholeAndLeavesNoTemp) {
 }
 
 TEST(AtomicFile, FailedWriteKeepsOldFileAndRemovesTemp) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   const std::string p = dir / "out.txt";
   write_file_atomic(p, "old");
   EXPECT_THROW(write_file_atomic(p, [](std::FILE* f) {
@@ -261,7 +242,7 @@ TEST(AtomicFile, FailedWriteKeepsOldFileAndRemovesTemp) {
 }
 
 TEST(Snapshot, ListSnapshotsInNumberOrder) {
-  TempDir dir;
+  TempDir dir("fsph_snap");
   for (const char* n : {"part_0010.fsph", "part_0002.fsph", "part_10000.fsph", "part_0001.fsph",
                         "part_0003.fsph.tmp.123", "part_12.fsph", "part_00x1.fsph", "notes.txt", "part_0004.vtp"})
     spit(dir / n, "x");
@@ -313,7 +294,7 @@ bool tool_has_vtk(const TempDir& dir) {
 
 TEST(FibersphVtk, CsvHeaderAndValues) {
   ASSERT_TRUE(fs::exists(kTool)) << "build target fibersph-vtk first: " << kTool;
-  TempDir dir;
+  TempDir dir("fsph_snap");
   const Snapshot s0 = sample(3, 0.0), s1 = sample(3, 0.25);
   write_snapshot(dir / "part_0000.fsph", s0);
   write_snapshot(dir / "part_0001.fsph", s1);
@@ -369,7 +350,7 @@ TEST(FibersphVtk, CsvHeaderAndValues) {
 
 TEST(FibersphVtk, ErrorsAreMessagesWithExitCode1) {
   ASSERT_TRUE(fs::exists(kTool)) << kTool;
-  TempDir dir;
+  TempDir dir("fsph_snap");
   std::string out;
   EXPECT_EQ(run_tool("'" + dir.path.string() + "' --csv", &out, dir), 1);
   EXPECT_NE(out.find("no snapshots"), std::string::npos) << out;
@@ -389,7 +370,7 @@ TEST(FibersphVtk, ErrorsAreMessagesWithExitCode1) {
 
 TEST(FibersphVtk, VtpAndSeries) {
   ASSERT_TRUE(fs::exists(kTool)) << kTool;
-  TempDir dir;
+  TempDir dir("fsph_snap");
   write_snapshot(dir / "part_0000.fsph", sample(3, 0.0));
   write_snapshot(dir / "part_0001.fsph", sample(3, 0.125));
   std::string out;

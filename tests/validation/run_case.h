@@ -1,8 +1,11 @@
 // Runs a case in-process on the CPU engine into a fresh folder and returns its snapshots.
 #pragma once
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,22 @@ struct CaseRun {
   RunOutcome outcome;
   std::vector<Snapshot> snaps;
 };
+
+// A copy of xml_cases/<case_rel> with `from` (which must occur) replaced by `to`, written to a
+// per-process temporary file; returns its absolute path.
+inline std::string edited_case(const std::string& case_rel, const std::string& from, const std::string& to,
+                               const std::string& tag) {
+  std::ifstream in(std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / ("fibersph_" + tag + "_" + std::to_string(::getpid()) + "_Def.xml");
+  std::ofstream(path) << s;
+  return path.string();
+}
 
 inline CaseRun run_case(const std::string& case_rel, const RunOverrides& ov, const std::string& tag,
                         bool double_precision = true) {

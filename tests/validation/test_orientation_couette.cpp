@@ -9,8 +9,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,20 +77,9 @@ Worst compare(const test::CaseRun& r) {
 
 // The case, or (corrected = false) a copy without the kernel-gradient correction.
 std::string case_file(bool corrected) {
-  const std::string src = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/couette_fibres2d_Def.xml";
-  if (corrected) return src;
-  std::ifstream in(src);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string from = "key=\"VelocityGradientCorrection\" value=\"1\"";
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos);
-  if (at != std::string::npos) s.replace(at, from.size(), "key=\"VelocityGradientCorrection\" value=\"0\"");
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("fibersph_couette_plain_" + std::to_string(::getpid()) + "_Def.xml");
-  std::ofstream(path) << s;
-  return path.string();
+  if (corrected) return std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/couette_fibres2d_Def.xml";
+  return test::edited_case("couette_fibres2d_Def.xml", "key=\"VelocityGradientCorrection\" value=\"1\"",
+                           "key=\"VelocityGradientCorrection\" value=\"0\"", "couette_plain");
 }
 
 // tol: largest allowed error. Corrected, the SPH gradient of the linear field is exact and
