@@ -7,8 +7,8 @@
 //   Non-Newtonian, per-particle apparent viscosity mu (section 2), either the variable-viscosity
 //     laminar form sum_b m_b (mu_a + mu_b) r_ab.gradW_ab / (rho_a rho_b (r_ab^2 + eta^2)) v_ab
 //     or the stress divergence sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . gradW_ab, tau = 2 mu Ds.
-//     A wall particle carries the viscosity (times ViscoBoundFactor) and stress of the fluid
-//     particle it faces.
+//     A wall particle carries the viscosity and stress of the fluid particle it faces, and
+//     ViscoBoundFactor scales the whole fluid-wall term (0: free slip).
 //   Density diffusion D_a = 2 delta h c0 sum_b psi_ab r_ab.gradW_ab / (r_ab^2 + eta^2) V_b with
 //     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
 //     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
@@ -79,9 +79,11 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       ace += f * dx;
       const Real* ti = v.tau + 6 * i;
       const Real* tj = fluid_j ? v.tau + 6 * j : ti;
-      const Real ci = Real(1) / (rhoi * rhoi), cj = fluid_j ? Real(1) / (rhoj * rhoj) : ci * p.nn.visco_bound_factor;
+      // A wall carries the stress of the fluid it faces; ViscoBoundFactor scales the whole pair.
+      const Real ci = Real(1) / (rhoi * rhoi), cj = fluid_j ? Real(1) / (rhoj * rhoj) : ci;
+      const Real wall = fluid_j ? Real(1) : p.nn.visco_bound_factor;
       Real t[6];
-      for (int c = 0; c < 6; ++c) t[c] = ti[c] * ci + tj[c] * cj;
+      for (int c = 0; c < 6; ++c) t[c] = wall * (ti[c] * ci + tj[c] * cj);
       const Vec3<Real> gw = fac * dx;  // gradW_ab
       ace += mj * Vec3<Real>{t[0] * gw.x + t[3] * gw.y + t[4] * gw.z, t[3] * gw.x + t[1] * gw.y + t[5] * gw.z,
                              t[4] * gw.x + t[5] * gw.y + t[2] * gw.z};

@@ -17,8 +17,9 @@ FIBERSPH_INL Vec3<Real> laminar_viscous_pair(Vec3<Real> du, Real fac, Real r2, R
   return (mj * mu_sum_over_rho2 * fac * r2 / (r2 + eta2)) * du;
 }
 
-// (mu_a + mu_b)/(rho_a rho_b) of a pair for the laminar forms; wall particles take the
-// viscosity of the fluid particle they face (times ViscoBoundFactor).
+// (mu_a + mu_b)/(rho_a rho_b) of a pair for the laminar forms. A wall particle takes the
+// viscosity of the fluid particle it faces, and ViscoBoundFactor f scales the whole fluid-wall
+// term, as Visco * f does in DualSPHysics' laminar form: f = 0 is a free-slip wall, 1 no slip.
 template <class Real, int Visco>
 FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const SphParams<Real>& p, unsigned i, unsigned j,
                                            bool fluid_j) {
@@ -27,8 +28,8 @@ FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const Sp
     return Real(4) * (fluid_j ? p.visco : p.visco_bound) / (rhoi + rhoj);
   } else {
     const Real mui = v.visc[i];
-    const Real muj = fluid_j ? v.visc[j] : mui * p.nn.visco_bound_factor;
-    return (mui + muj) / (rhoi * rhoj);
+    const Real mu_sum = fluid_j ? mui + v.visc[j] : Real(2) * mui * p.nn.visco_bound_factor;
+    return mu_sum / (rhoi * rhoj);
   }
 }
 

@@ -1,0 +1,30 @@
+// ViscoBoundFactor f scales the whole fluid-wall viscous term of the non-Newtonian laminar
+// form (as Visco * f does in DualSPHysics' laminar form): 0 is a free-slip wall, 1 no slip.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "physics/viscous_operator.h"
+
+using namespace fsph;
+
+TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
+  const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
+  const Vec3<double> vel[2] = {{1, 0, 0}, {0, 0, 0}};
+  const double rho[2] = {1000, 1010}, press[2] = {0, 0}, visc[2] = {5.0, 0.0};
+  const std::uint8_t kind[2] = {kKindFluid, kKindFixedBound};
+  const std::uint16_t mk[2] = {0, 0};
+  const ParticleView<double> v{2, pos, vel, rho, press, kind, mk, visc, nullptr};
+  SphParams<double> p{};
+  const double no_slip = 2 * 5.0 / (1000.0 * 1010.0);  // the wall takes the fluid's 5 Pa s
+  for (double f : {0.0, 0.25, 1.0, 2.0}) {
+    p.nn.visco_bound_factor = f;
+    EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, false)), f * no_slip) << f;
+  }
+  // Fluid neighbours are untouched by f.
+  const std::uint8_t both_fluid[2] = {kKindFluid, kKindFluid};
+  const double visc2[2] = {5.0, 3.0};
+  const ParticleView<double> w{2, pos, vel, rho, press, both_fluid, mk, visc2, nullptr};
+  p.nn.visco_bound_factor = 0;
+  EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(w, p, 0, 1, true)), 8.0 / (1000.0 * 1010.0));
+}
