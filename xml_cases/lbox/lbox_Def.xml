@@ -1,19 +1,33 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- L-box of the paper (PHYSICS.md section 4; Results of ../shared/seed): a box 40 cm long (x), 10 cm wide
-     (y), 30 cm high (z); a gate across it at x = 10 cm is lifted to leave a 10 cm opening above the bottom;
+     (y), 30 cm high (z); a gate across it at x = 15 cm is lifted to leave a 10 cm opening above the bottom;
      the gel behind the gate flows along +x. Given by the paper: the box, the opening, yield stress 440 Pa,
      viscosity 1.5 Pa s, a water-based gel (density 1000 kg/m^3), fibres at 0.5 % volume fraction.
-     Assumed (not in the paper; each is a parameter of this file):
-     - reservoir length 10 cm (gate at x = 0.10 m) and fill height 25 cm: the paper's Fig. 2 shows a
-       reservoir about a quarter of the box long, filled below the rim;
-     - gate lifted at 1 m/s, i.e. fully open after 0.1 s (lifted by hand, quickly);
+     Assumed (not in the paper; each is a parameter of this file; the study behind them is
+     bench/lbox_param_study.sh, bench/results/lbox_param_study.md):
+     - reservoir length 15 cm (gate at x = 0.15 m) and fill height 25 cm: the paper's Fig. 2 shows a
+       reservoir behind the gate, filled below the rim; a 10 cm reservoir holds too little gel (the 2-D
+       yield-stress estimate of the final length, A = 0.2 L^1.5 m^2 for 440 Pa, gives 25 cm for
+       10 x 25 cm and 33 cm for 15 x 25 cm), and with 15 x 25 cm the front is near the 32 cm mark at 0.6 s;
+     - gate lifted at 1 m/s, i.e. fully open after 0.1 s (lifted by hand, quickly; 0.5 and 2 m/s move
+       the front at 0.6 s by -2.5 and +1.3 cm);
+     - wall slip: ViscoBoundFactor 0.1, i.e. the walls take a tenth of the no-slip viscous stress.
+       Carbopol-type gels slip strongly on smooth acrylic walls; with no-slip walls the yield stress on the
+       two side walls nearly carries the column (2 x 0.25 m x 440 Pa = 220 N/m against 245 N/m of weight)
+       and the gel hardly leaves the reservoir; with free slip (0) it reaches the end wall by 0.35 s;
+       0.25 gives 19 cm at 0.55 s; 0.1 gives 30 cm at 0.6 s, decelerating (dp 0.01);
+     - Papanastasiou m = 1 s, no viscosity cap: the zero-shear viscosity mu_pl + tau_y m = 441.5 Pa s sets
+       the explicit viscous time step (about 9400 steps for 0.8 s at dp 0.01). A larger m stops the gel
+       more abruptly (closer to the experiment) at proportionally more steps: the implicit viscosity of
+       issue 7 removes that cost. m = 1 s is an approximation: below a shear rate of about 1 1/s the gel
+       creeps as a 441 Pa s liquid instead of standing still;
      - fibre aspect ratio 50 (e.g. 25 mm x 0.5 mm synthetic fibres), C_I = 0.01 (a dilute suspension,
        nf = 0.5 % of r = 50: phi r = 0.25, the semi-dilute range where C_I ~ 0.01 is usual), IBOF
-       closure, isotropic start (the gel was mixed);
-     - Papanastasiou m = 1 s and a viscosity cap of 0.05 m^2/s (50 Pa s): the explicit viscous time step
-       at the default dp costs (mu_pl + tau_y m)/rho; m = 1 s with the cap keeps the default run at a few
-       minutes on 2 cores. Both are approximations, reported in run.json: the unyielded gel creeps at
-       the capped viscosity instead of standing still.
+       closure, isotropic start (the gel was mixed).
+     Result at dp 0.01 (2026-12-13, bench/results/lbox_param_study.md): front 30.2 cm at 0.6 s (peak speed
+     0.40 m/s at 0.2 s, 0.21 m/s at 0.6 s: it decelerates but has not nearly stopped), side-wall bands
+     a_yy 0.15 and a_xx 0.65 > centre 0.60, centre lambda_max 0.604.
+     TimeMax 0.8 s covers the 0.6 s of the paper's observation with a snapshot on each side.
      The 32 cm mark is read from the back wall (x = 0). -->
 <case app="FiberSPH">
     <casedef>
@@ -47,7 +61,7 @@
                     <drawbox>
                         <boxfill>solid</boxfill>
                         <point x="0" y="0" z="0" />
-                        <size x="0.1" y="0.1" z="0.25" />
+                        <size x="0.15" y="0.1" z="0.25" />
                     </drawbox>
                     <setmkbound mk="0" />
                     <drawbox>
@@ -58,7 +72,7 @@
                     <setmkbound mk="1" />
                     <drawbox comment="the gate">
                         <boxfill>solid</boxfill>
-                        <point x="0.1" y="0" z="0" />
+                        <point x="0.15" y="0" z="0" />
                         <size x="0.01" y="0.1" z="0.3" />
                     </drawbox>
                 </mainlist>
@@ -79,10 +93,10 @@
             <parameter key="Kernel" value="2" comment="1:Cubic Spline, 2:Wendland" />
             <parameter key="ViscoTreatment" value="3" comment="laminar; the phase gives the viscosity" />
             <parameter key="Visco" value="0" />
-            <parameter key="ViscoBoundFactor" value="1" />
+            <parameter key="ViscoBoundFactor" value="0.1" comment="partial wall slip, see the header" />
             <parameter key="DensityDT" value="2" comment="Fourtakas" />
             <parameter key="DensityDTvalue" value="0.1" />
-            <parameter key="TimeMax" value="1.0" units_comment="seconds" />
+            <parameter key="TimeMax" value="0.8" units_comment="seconds" />
             <parameter key="TimeOut" value="0.05" units_comment="seconds" />
             <parameter key="RhopOutMin" value="700" />
             <parameter key="RhopOutMax" value="1300" />
@@ -99,7 +113,6 @@
                     <tau_yield value="0.44" comment="440 Pa / 1000 kg/m^3" />
                     <HBP_m value="1" comment="assumed, see the header" />
                     <HBP_n value="1" />
-                    <visco_max value="0.05" comment="assumed cap, see the header" />
                 </phase>
             </nnphases>
             <fibres mkfluid="0">
