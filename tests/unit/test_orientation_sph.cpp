@@ -215,19 +215,16 @@ const SphRun& base_run() {
   return r;
 }
 
-}  // namespace
-
-// (1) SPH orientation = the ODE along the analytic velocity gradient; Symplectic, uncorrected
-// velocity gradient, two closures (run-time switch per mk).
-TEST(OrientationSph, SymplecticMatchesPointSolverInPoiseuille) {
-  const SphRun& r = base_run();
+// Every snapshot after 0.05 s: interior fibre particles within kTol of the ODE, and (once the
+// flow has moved the tensor) a comparison that tells L from its transpose.
+void expect_matches_ode(const SphRun& r, const char* label) {
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   ASSERT_GE(r.snaps.size(), 6u);
   for (const Snapshot& s : r.snaps) {
     if (s.time < 0.05) continue;
     const Comparison c = compare(r, s);
-    std::printf("symplectic t=%.3f s: %d interior fibre particles, max |a - a_ode| = %.2e (tensor moved %.3f; "
-                "transposed L would be off by %.3f)\n", s.time, c.particles, c.worst, c.moved, c.worst_transposed);
+    std::printf("%s t=%.3f s: %d interior fibre particles, max |a - a_ode| = %.2e (tensor moved %.3f; "
+                "transposed L would be off by %.3f)\n", label, s.time, c.particles, c.worst, c.moved, c.worst_transposed);
     EXPECT_EQ(c.particles, 120);  // 5 interior layers of 12 in each fibre mk
     EXPECT_LT(c.worst, kTol) << "t=" << s.time;
     if (s.time > 0.25) {
@@ -235,6 +232,15 @@ TEST(OrientationSph, SymplecticMatchesPointSolverInPoiseuille) {
       EXPECT_GT(c.worst_transposed, 5 * kTol) << "the comparison must tell L from L^T";
     }
   }
+}
+
+}  // namespace
+
+// (1) SPH orientation = the ODE along the analytic velocity gradient; Symplectic, uncorrected
+// velocity gradient, two closures (run-time switch per mk).
+TEST(OrientationSph, SymplecticMatchesPointSolverInPoiseuille) {
+  const SphRun& r = base_run();
+  expect_matches_ode(r, "symplectic");
   EXPECT_EQ(r.json["orientation"]["closure"], "per-mk");
   EXPECT_EQ(r.json["orientation"]["closure_dispatch"], "run-time (per mk)");
 }
@@ -252,20 +258,7 @@ TEST(OrientationSph, VerletCorrectedGradientMatchesPointSolver) {
                                     {R"(key="VelocityGradientCorrection" value="0")", R"(key="VelocityGradientCorrection" value="1")"},
                                     {R"(<closure value="hybrid" />)", R"(<closure value="ibof" />)"}}),
                          "verlet");
-  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
-  ASSERT_GE(r.snaps.size(), 6u);
-  for (const Snapshot& s : r.snaps) {
-    if (s.time < 0.05) continue;
-    const Comparison c = compare(r, s);
-    std::printf("verlet t=%.3f s: %d interior fibre particles, max |a - a_ode| = %.2e (tensor moved %.3f; "
-                "transposed L would be off by %.3f)\n", s.time, c.particles, c.worst, c.moved, c.worst_transposed);
-    EXPECT_EQ(c.particles, 120);  // 5 interior layers of 12 in each fibre mk
-    EXPECT_LT(c.worst, kTol) << "t=" << s.time;
-    if (s.time > 0.25) {
-      EXPECT_GT(c.moved, 20 * kTol);
-      EXPECT_GT(c.worst_transposed, 5 * kTol);
-    }
-  }
+  expect_matches_ode(r, "verlet");
   EXPECT_EQ(r.json["orientation"]["closure"], "ibof");
   EXPECT_EQ(r.json["orientation"]["closure_dispatch"], "compile-time");
   EXPECT_EQ(r.json["orientation"]["velocity_gradient_correction"], true);

@@ -6,32 +6,19 @@
 
 #include "physics/kernels.h"
 #include "physics/shifting.h"
+#include "particle_block.h"
 
 using namespace fsph;
 
 namespace {
-struct Block {
-  std::vector<Vec3d> pos;
-  std::vector<Vec3<double>> vel;
-  std::vector<double> rho, press;
-  std::vector<std::uint8_t> kind;
-  unsigned begin = 0, end = 0;
-  CellGrid grid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1};
-  SphParams<double> p{};
-  ParticleView<double> view() const {
-    return {unsigned(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), kind.data(), nullptr, nullptr, nullptr};
-  }
-};
+using Block = test::ParticleBlock;
 // 2-D block of n x n particles in the x-z plane, spacing dp, all moving at 1 m/s along x.
 Block block(int n, double dp) {
   Block b;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k) b.pos.push_back({i * dp, 0, k * dp});
   b.vel.assign(b.pos.size(), Vec3<double>{1, 0, 0});
-  b.rho.assign(b.pos.size(), 1000);
-  b.press.assign(b.pos.size(), 0);
-  b.kind.assign(b.pos.size(), kKindFluid);
-  b.end = unsigned(b.pos.size());
+  b.fill_fluid();
   const double h = 1.2 * std::sqrt(2.0) * dp;
   b.p.support2 = 4 * h * h;
   b.p.massfluid = 1000 * dp * dp;

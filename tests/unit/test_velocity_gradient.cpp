@@ -7,19 +7,12 @@
 
 #include "physics/kernels.h"
 #include "physics/velocity_gradient.h"
+#include "particle_block.h"
 
 using namespace fsph;
 
 namespace {
-struct Lattice {
-  std::vector<Vec3d> pos;
-  std::vector<Vec3<double>> vel;
-  std::vector<double> rho, press;
-  std::vector<std::uint8_t> kind;
-  unsigned begin = 0, end = 0;
-  CellGrid grid{};
-  SphParams<double> p{};
-};
+using Lattice = test::ParticleBlock;
 
 // An n^dim lattice of spacing dp in one cell, with v = G x.
 Lattice make_lattice(int n, int dim, double dp, const double G[3][3]) {
@@ -36,11 +29,7 @@ Lattice make_lattice(int n, int dim, double dp, const double G[3][3]) {
           for (int c = 0; c < 3; ++c) *vs[a] += G[a][c] * xs[c];
         l.vel.push_back(v);
       }
-  l.rho.assign(l.pos.size(), 1000.0);
-  l.press.assign(l.pos.size(), 0.0);
-  l.kind.assign(l.pos.size(), kKindFluid);
-  l.end = unsigned(l.pos.size());
-  l.grid = CellGrid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1};
+  l.fill_fluid();
   l.p.support2 = 1e300;  // set by the caller
   l.p.massfluid = 1000.0 * (dim == 3 ? dp * dp * dp : dp * dp);
   return l;
@@ -68,7 +57,7 @@ TEST(VelocityGradient, LinearFieldExactWithCorrection) {
     Lattice l = make_lattice(n, dim, dp, G);
     l.p.support2 = 4 * h * h;
     const auto k = WendlandKernel<double>::make(h, dim);
-    const ParticleView<double> v{unsigned(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(), l.kind.data(), nullptr, nullptr, nullptr};
+    const ParticleView<double> v = l.view();
     const unsigned centre = unsigned((n / 2) * (dim == 3 ? n * n : n) + (dim == 3 ? (n / 2) * n : 0) + n / 2);
     const unsigned corner_top = unsigned(l.pos.size() - 1);  // truncated support: a corner of the block
     const double gmax = 1.0;
@@ -88,7 +77,7 @@ TEST(VelocityGradient, SimpleShearRate) {
   Lattice l = make_lattice(9, 2, dp, G);
   l.p.support2 = 4 * h * h;
   const auto k = CubicKernel<double>::make(h, 2);
-  const ParticleView<double> v{unsigned(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(), l.kind.data(), nullptr, nullptr, nullptr};
+  const ParticleView<double> v = l.view();
   const Mat3<double> L = velocity_gradient(40u, v, l.grid, &l.begin, &l.end, l.p, k, true, true);
   double ds2 = 0;
   for (int a = 0; a < 3; ++a)
