@@ -4,10 +4,12 @@
 usage: parity.py CASE_NAME DIR_CPU_SINGLE DIR_CPU_DOUBLE DIR_GPU_SINGLE DIR_GPU_DOUBLE
 
 Differences are scaled: positions by dp, velocities by the largest speed, densities by rho0.
-The yardstick is the precision's own error, the CPU single-against-double difference (E_sd):
-  GPU single must agree with CPU single within E_sd (the engines differ less than the user's
-  choice of single precision changes the answer), and GPU double with CPU double within
-  1e-4 E_sd (four orders below what single precision changes). Prints one CSV row per check.
+The yardstick is the precision's own error, the CPU single-against-double difference (E_sd).
+Each single-precision run is off from the double answer by about E_sd, their rounding differs
+(the GPU contracts multiply-adds), so two single runs may differ by up to 2 E_sd (triangle
+inequality): GPU single must agree with CPU single within 2 E_sd, and be as accurate as CPU
+single (GPU single against CPU double within 2 E_sd); GPU double must agree with CPU double
+within 1e-4 E_sd (four orders below what single precision changes). One CSV row per check.
 """
 import os
 import sys
@@ -57,7 +59,8 @@ def main():
     e_sd = diff(snaps["cs"], snaps["cd"], dp, rho0)
     e_s = diff(snaps["gs"], snaps["cs"], dp, rho0)
     e_d = diff(snaps["gd"], snaps["cd"], dp, rho0)
-    if e_sd is None or e_s is None or e_d is None:
+    e_sa = diff(snaps["gs"], snaps["cd"], dp, rho0)
+    if e_sd is None or e_s is None or e_d is None or e_sa is None:
         print(f"{name},FAIL,particle sets differ")
         return 1
     ok = True
@@ -65,9 +68,10 @@ def main():
     step = snaps["cd"].step
     fmt = lambda e: ",".join(f"{x:.3e}" for x in e) + ("" if len(e) > 3 else ",-")
     print(f"{name},cpu single vs cpu double,{step},{fmt(e_sd)},yardstick,-")
-    for label, e, factor in (("gpu single vs cpu single", e_s, 1.0), ("gpu double vs cpu double", e_d, 1e-4)):
+    for label, e, factor in (("gpu single vs cpu single", e_s, 2.0), ("gpu single vs cpu double", e_sa, 2.0),
+                             ("gpu double vs cpu double", e_d, 1e-4)):
         # A floor of a few ulps keeps a bit-identical yardstick from failing exact agreement.
-        tol = [max(factor * y, 4 * (6e-8 if factor == 1.0 else 1.1e-16)) for y in e_sd]
+        tol = [max(factor * y, 4 * (6e-8 if factor > 1e-3 else 1.1e-16)) for y in e_sd]
         passed = all(x <= t for x, t in zip(e, tol))
         ok &= passed
         print(f"{name},{label},{step},{fmt(e)},{'/'.join(f'{t:.1e}' for t in tol)},{'PASS' if passed else 'FAIL'}")

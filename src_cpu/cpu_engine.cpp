@@ -52,7 +52,6 @@ template <class Real> class CpuEngine final : public Engine {
     idp_ = s.idp;
     excl_.assign(n, kKeep);
     if (stepper_.symplectic()) {
-      pospre_.resize(n);
       velpre_.resize(n);
       rhopre_.resize(n);
     } else {
@@ -97,11 +96,11 @@ template <class Real> class CpuEngine final : public Engine {
     const double n = double(std::max<std::size_t>(1, pos_.size()));
     double b = 0;
     b += bytes(pos_) + bytes(vel_) + bytes(rho_) + bytes(press_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
-    b += bytes(velm1_) + bytes(rhom1_) + bytes(pospre_) + bytes(velpre_) + bytes(rhopre_);
+    b += bytes(velm1_) + bytes(rhom1_) + bytes(velpre_) + bytes(rhopre_);
     b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(key_) + bytes(perm_);
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
     b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(vgrad_) + bytes(orient_fix_);
-    b += bytes(cell_begin_) + bytes(cell_end_);
+    b += bytes(cell_begin_) + bytes(cell_end_) + bytes(pc_);
     return b / n;
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
@@ -114,9 +113,9 @@ template <class Real> class CpuEngine final : public Engine {
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
     return {unsigned(pos_.size()), ptr(pos_), ptr(vel_), ptr(rho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
-            ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(pospre_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
+            ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
             ptr(viscdt_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
-            ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_)};
+            ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_), ptr(pc_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -182,7 +181,6 @@ template <class Real> class CpuEngine final : public Engine {
     gather(rhom1_, perm_, tmp_real_);
     // Symplectic start-of-step arrays are (re)filled after the first sort of a step, but the
     // second sort (before the corrector) must carry them along.
-    gather(pospre_, perm_, tmp_pos_);
     gather(velpre_, perm_, tmp_vel_);
     gather(rhopre_, perm_, tmp_real_);
     gather(orient_, perm_, tmp_orient_);  // empty (skipped) without fibres
@@ -198,6 +196,7 @@ template <class Real> class CpuEngine final : public Engine {
     return std::size_t(std::count_if(excl_.begin(), excl_.end(), [](std::uint8_t e) { return e != kKeep; }));
   }
   void resize_rates(std::size_t n) {
+    if (sizeof(Real) == sizeof(float)) pc_.resize(n);  // rebuilt after every sort
     press_.resize(n);
     ace_.resize(n);
     arho_.resize(n);
@@ -225,7 +224,8 @@ template <class Real> class CpuEngine final : public Engine {
   std::size_t nfluid_ = 0;
   bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false;
   std::uint64_t excluded_[4] = {};
-  std::vector<Vec3d> pos_, pospre_, tmp_pos_;
+  std::vector<Vec3d> pos_, tmp_pos_;
+  std::vector<CellPos> pc_;
   std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
   std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;

@@ -53,6 +53,12 @@ __global__ void cell_keys_kernel(unsigned n, CellGrid g, const Vec3d* pos, const
   }
 }
 
+// Particles flagged since the last sort, by reason (flags are rare: few atomics).
+__global__ void count_flags_kernel(unsigned n, const std::uint8_t* excl, unsigned long long* counts) {
+  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n && excl[i] != kKeep) atomicAdd(&counts[excl[i]], 1ULL);
+}
+
 // Start of every cell in the sorted keys (lower bound), for c = 0 .. ncells + 1: empty cells get
 // the start of the next one, so a run of neighbouring cells is one contiguous range, as on the CPU.
 __global__ void cell_starts_kernel(unsigned ncells_plus2, unsigned n, const unsigned* key, unsigned* start) {
@@ -101,7 +107,6 @@ template <class Real> class GpuEngine final : public Engine {
     idp_.upload(s.idp);
     excl_.upload(std::vector<std::uint8_t>(n, kKeep));
     if (stepper_.symplectic()) {
-      pospre_.resize(n);
       velpre_.resize(n);
       rhopre_.resize(n);
     } else {
@@ -122,6 +127,7 @@ template <class Real> class GpuEngine final : public Engine {
     }
     resize_rates(n);
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
+    pend_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
     nfluid_ = s.count(kKindFluid);
     n_ = unsigned(n);
@@ -147,7 +153,7 @@ template <class Real> class GpuEngine final : public Engine {
   }
   double bytes_per_particle() const override {
     double b = pos_.bytes() + vel_.bytes() + rho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
-               excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pospre_.bytes() + velpre_.bytes() + rhopre_.bytes() +
+               excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pc_.bytes() + velpre_.bytes() + rhopre_.bytes() +
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + key_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
                divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
@@ -173,9 +179,9 @@ template <class Real> class GpuEngine final : public Engine {
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
     return {n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
-            excl_.data(), velm1_.data(), rhom1_.data(), pospre_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
+            excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
             arho_.data(), viscdt_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
-            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data()};
+            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), pc_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -260,7 +266,6 @@ template <class Real> class GpuEngine final : public Engine {
     gather(excl_, perm, nkeep);
     gather(velm1_, perm, nkeep);
     gather(rhom1_, perm, nkeep);
-    gather(pospre_, perm, nkeep);
     gather(velpre_, perm, nkeep);
     gather(rhopre_, perm, nkeep);
     gather(orient_, perm, nkeep);  // empty (skipped) without fibres
@@ -307,15 +312,22 @@ template <class Real> class GpuEngine final : public Engine {
     refresh_pending();
     return std::size_t(pending_[1] + pending_[2] + pending_[3]);
   }
+  // Counted on the device: the driver asks after every step, and copying the flags of every
+  // particle would cost more than the count.
   void refresh_pending() const {
     if (pending_valid_) return;
-    const auto e = excl_.download();
-    for (auto& p : pending_) p = 0;
-    for (unsigned i = 0; i < n_; ++i) ++pending_[e[i]];
-    pending_[0] = 0;
+    FSPH_CUDA(cudaMemset(pend_d_.data(), 0, 4 * sizeof(unsigned long long)));
+    if (n_) {
+      count_flags_kernel<<<blocks_for(n_), kBlock>>>(n_, excl_.data(), pend_d_.data());
+      FSPH_CUDA_LAUNCH();
+    }
+    unsigned long long c[4];
+    FSPH_CUDA(cudaMemcpy(c, pend_d_.data(), sizeof c, cudaMemcpyDeviceToHost));
+    for (int r = 0; r < 4; ++r) pending_[r] = r == 0 ? 0 : c[r];
     pending_valid_ = true;
   }
   void resize_rates(std::size_t n) {
+    if (sizeof(Real) == sizeof(float)) pc_.resize(n);
     press_.resize(n);
     ace_.resize(n);
     arho_.resize(n);
@@ -347,7 +359,8 @@ template <class Real> class GpuEngine final : public Engine {
   std::uint64_t excluded_[4] = {};
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
-  DeviceBuffer<Vec3d> pos_, pospre_;
+  DeviceBuffer<Vec3d> pos_;
+  DeviceBuffer<CellPos> pc_;  // single precision: rebuilt after every sort
   DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, gradc_;
   DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
@@ -357,6 +370,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<Mat3<Real>> vgrad_;
   DeviceBuffer<unsigned> key_, perm_, cell_begin_;  // sorted cell keys, sort permutation, cell starts
   DeviceBuffer<unsigned long long> counts_d_;
+  mutable DeviceBuffer<unsigned long long> pend_d_;
 };
 
 }  // namespace

@@ -19,5 +19,16 @@ FIBERSPH_INL double ffloor(double x) { return floor(x); }
 template <class T> FIBERSPH_INL T fmin2(T a, T b) { return a < b ? a : b; }
 template <class T> FIBERSPH_INL T fmax2(T a, T b) { return a > b ? a : b; }
 template <class T> FIBERSPH_INL bool ffinite(T x) { return x == x && x - x == T(0); }
+// (1 + x)^a - 1. In float, |x| < 1e-2 (the hydrostatic term of density diffusion: x ~ 1e-3)
+// takes the binomial series to x^5, within float rounding of powf and several times cheaper;
+// double always calls pow.
+FIBERSPH_INL float fpow1pm1(float x, float a) {
+  if (fabsf(x) < 1e-2f) {
+    const float c2 = a * (a - 1) / 2, c3 = c2 * (a - 2) / 3, c4 = c3 * (a - 3) / 4, c5 = c4 * (a - 4) / 5;
+    return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5))));
+  }
+  return powf(1 + x, a) - 1;
+}
+FIBERSPH_INL double fpow1pm1(double x, double a) { return pow(1 + x, a) - 1; }
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace fsph

@@ -8,6 +8,7 @@
 #pragma once
 #include "core/hd.h"
 #include "core/vec3.h"
+#include "particles/particle_view.h"
 
 namespace fsph {
 
@@ -28,12 +29,19 @@ struct CellGrid {
     return unsigned(cx) + unsigned(n[0]) * (unsigned(cy) + unsigned(n[1]) * unsigned(cz));
   }
   FIBERSPH_INL unsigned cell_of(const Vec3d& p) const { return index(coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)); }
+  FIBERSPH_INL double cell_size(int a) const { return inv_size[a] > 0 ? 1.0 / inv_size[a] : 0.0; }
+  // p relative to the origin of its cell (clamped to the grid like coord()), and the cell.
+  FIBERSPH_INL CellPos cell_pos(const Vec3d& p) const {
+    const int c[3] = {coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)};
+    return {float(p.x - (origin[0] + c[0] * cell_size(0))), float(p.y - (origin[1] + c[1] * cell_size(1))),
+            float(p.z - (origin[2] + c[2] * cell_size(2))), index(c[0], c[1], c[2])};
+  }
 };
 
 // Calls f(j, dx, r2) for every particle j in the cells around position pi, with
 // dx = pi - x_j (period-shifted) in double. cell_begin/cell_end index the sorted arrays.
 template <class F>
-FIBERSPH_INL void for_each_neighbour(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
+FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                      const Vec3d* pos, const Vec3d& pi, F&& f) {
   const int c0[3] = {g.coord(pi.x, 0), g.coord(pi.y, 1), g.coord(pi.z, 2)};
   int lo[3], hi[3];
@@ -84,6 +92,97 @@ FIBERSPH_INL void for_each_neighbour(const CellGrid& g, const unsigned* cell_beg
         }
       }
     }
+  }
+}
+
+// The same in float from cell-relative positions: x_i - x_j = (r_i - r_j) + (c_i - c_j) size per
+// axis, where c_i - c_j is the cell offset the loop is at (the image's, across a period), so no
+// absolute coordinate enters and the error stays ~1e-7 of the cell size anywhere in the domain.
+// Along x the offset comes from the neighbour's cell index (a row of cells is one range).
+// Only pairs within r2 < support2 (j != i) reach f. They are first collected per row of cells
+// and then handed to f in order: on the GPU the threads of a warp then run f together on real
+// neighbours, instead of each idling through the 3/4 of candidates outside the support.
+template <class F>
+FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
+                                         const CellPos* pc, unsigned i, float support2, F&& f) {
+  const CellPos pi = pc[i];
+  const unsigned nxy = unsigned(g.n[0]) * unsigned(g.n[1]);
+  const int c0[3] = {int(pi.cell % unsigned(g.n[0])), int((pi.cell / unsigned(g.n[0])) % unsigned(g.n[1])),
+                     int(pi.cell / nxy)};
+  const float sx = float(g.cell_size(0)), sy = float(g.cell_size(1)), sz = float(g.cell_size(2));
+  constexpr int kBuf = 32;
+  unsigned buf[kBuf];
+  int nbuf = 0;
+  float oy = 0, oz = 0;
+  const auto dist = [&](const CellPos& pj, unsigned base) {
+    return Vec3<float>{pi.x - pj.x + float(int(base - pj.cell)) * sx, oy - pj.y, oz - pj.z};
+  };
+  const auto flush = [&](unsigned base) {
+    for (int k = 0; k < nbuf; ++k) {
+      const Vec3<float> d = dist(pc[buf[k]], base);
+      f(buf[k], d, d.x * d.x + d.y * d.y + d.z * d.z);
+    }
+    nbuf = 0;
+  };
+  // Candidates j in [b, e); base - cell_j is the x cell offset c_i - c_j.
+  const auto scan = [&](unsigned b, unsigned e, unsigned base) {
+    for (unsigned j = b; j < e; ++j) {
+      const Vec3<float> d = dist(pc[j], base);
+      if (d.x * d.x + d.y * d.y + d.z * d.z < support2 && j != i) {
+        buf[nbuf++] = j;
+        if (nbuf == kBuf) flush(base);
+      }
+    }
+    flush(base);
+  };
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = g.n[a] == 1 ? 0 : -g.reach;
+    hi[a] = g.n[a] == 1 ? 0 : g.reach;
+  }
+  for (int dz = lo[2]; dz <= hi[2]; ++dz) {
+    int cz = c0[2] + dz;
+    if (cz < 0 || cz >= g.n[2]) {
+      if (!g.periodic[2]) continue;
+      cz = cz < 0 ? cz + g.n[2] : cz - g.n[2];
+    }
+    oz = pi.z - float(dz) * sz;
+    for (int dy = lo[1]; dy <= hi[1]; ++dy) {
+      int cy = c0[1] + dy;
+      if (cy < 0 || cy >= g.n[1]) {
+        if (!g.periodic[1]) continue;
+        cy = cy < 0 ? cy + g.n[1] : cy - g.n[1];
+      }
+      oy = pi.y - float(dy) * sy;
+      const int xlo = c0[0] + lo[0], xhi = c0[0] + hi[0];
+      const unsigned row = g.index(0, cy, cz);
+      if (!g.periodic[0] || (xlo >= 0 && xhi < g.n[0])) {
+        const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
+        scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row);
+        continue;
+      }
+      for (int dx = lo[0]; dx <= hi[0]; ++dx) {  // the row wraps: cell by cell, images one period away
+        int cx = c0[0] + dx;
+        if (cx < 0 || cx >= g.n[0]) cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
+        const unsigned c = row + unsigned(cx);
+        scan(cell_begin[c], cell_end[c], c - unsigned(dx));
+      }
+    }
+  }
+}
+
+// The neighbours of particle i within the kernel support: f(j, dx, r2) for r2 < support2, j != i,
+// with dx = x_i - x_j and r2 in Real. Double runs read the double positions, single runs the
+// cell-relative ones (pc, valid since the last sort).
+template <class Real, class F>
+FIBERSPH_INL void for_each_neighbour(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
+                                     const ParticleView<Real>& v, unsigned i, Real support2, F&& f) {
+  if constexpr (sizeof(Real) == sizeof(float)) {
+    for_each_neighbour_rel(g, cell_begin, cell_end, v.pc, i, support2, f);
+  } else {
+    for_each_neighbour_abs(g, cell_begin, cell_end, v.pos, v.pos[i], [&](unsigned j, const Vec3d& d, double r2) {
+      if (r2 < support2 && j != i) f(j, d, r2);
+    });
   }
 }
 

@@ -12,12 +12,12 @@
 namespace fsph {
 
 // Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1 or 2, a benchmark knob),
-// default 1 (cells of 2h) until reach 2 has had its GPU parity and timing run. A periodic axis
-// too short for 2 reach + 1 cells falls back to reach 1.
+// default 2 (cells of h): 30 % faster on the GPU, 13 % on the CPU (bench/results). A periodic
+// axis too short for 2 reach + 1 cells falls back to reach 1.
 inline int cell_reach_setting() {
   const char* v = std::getenv("FIBERSPH_CELL_REACH");
-  if (v && std::string(v) == "2") return 2;
-  return 1;
+  if (v && std::string(v) == "1") return 1;
+  return 2;
 }
 
 inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach = cell_reach_setting()) {

@@ -1,12 +1,21 @@
 // Plain views of the particle arrays (structure of arrays), passed by value to physics.
 // Positions are double on every engine and precision, so large domains keep sub-dp accuracy;
-// Real (float or double) is the precision of everything else.
+// Real (float or double) is the precision of everything else. Single-precision runs also keep
+// each particle's position relative to its cell (CellPos, rebuilt at every sort), so that the
+// neighbour loops compute distances in float without losing accuracy far from the origin.
 #pragma once
 #include <cstdint>
 
 #include "core/vec3.h"
 
 namespace fsph {
+
+// Position relative to the origin of the particle's cell, and that cell's index: 16 bytes, one
+// vector load per neighbour candidate.
+struct alignas(16) CellPos {
+  float x, y, z;
+  unsigned cell;
+};
 
 enum ParticleKindCode : std::uint8_t { kKindFixedBound = 0, kKindMovingBound = 1, kKindFluid = 2 };
 
@@ -20,6 +29,7 @@ template <class Real> struct ParticleView {
   const std::uint16_t* mk;
   const Real* visc;  // apparent dynamic viscosity (non-Newtonian runs), else null
   const Real* tau;   // deviatoric stress, 6 per particle: xx yy zz xy xz yz (stress form), else null
+  const CellPos* pc = nullptr;  // single precision: positions at the last sort, relative to their cells
 };
 
 // Rates an interaction pass produces per particle.

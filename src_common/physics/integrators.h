@@ -47,13 +47,13 @@ FIBERSPH_INL Real symplectic_correct_rho(Real rhopre, Real rho_half, Real arho, 
   return Real(double(rhopre) * (2.0 - eps) / (2.0 + eps));
 }
 
-// Corrector for fluid: dpos is relative to the position at the start of the step.
+// Corrector for fluid: dpos is relative to the predicted position x^ = x + dt/2 v, so
+// x^ + dpos = x + dt (v + v+)/2 without keeping x.
 template <class Real>
 FIBERSPH_INL FluidUpdate<Real> symplectic_correct(Vec3<Real> velpre, Real rhopre, Real rho_half, Vec3<Real> ace,
                                                   Real arho, double dt) {
   const Vec3<Real> v = velpre + Real(dt) * ace;
-  const Vec3d dpos{0.5 * dt * (double(velpre.x) + double(v.x)), 0.5 * dt * (double(velpre.y) + double(v.y)),
-                   0.5 * dt * (double(velpre.z) + double(v.z))};
+  const Vec3d dpos{0.5 * dt * double(v.x), 0.5 * dt * double(v.y), 0.5 * dt * double(v.z)};
   return {dpos, v, symplectic_correct_rho(rhopre, rho_half, arho, dt)};
 }
 

@@ -37,14 +37,12 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
                                                         const unsigned* cell_begin, const unsigned* cell_end,
                                                         const SphParams<Real>& p, const Kernel& k,
                                                         VelGradSums<Real>* grad = nullptr) {
-  const Vec3d pi = v.pos[i];
   const Vec3<Real> vi = v.vel[i];
   const Real rhoi = v.rho[i], pri = v.press[i];
   const bool fluid_i = v.kind[i] == kKindFluid;
   Vec3<Real> ace{0, 0, 0};
   Real arho = 0, ddt = 0, viscdt = 0;
-  for_each_neighbour(g, cell_begin, cell_end, v.pos, pi, [&](unsigned j, const Vec3d& dxd, double r2d) {
-    if (r2d >= double(p.support2) || j == i) return;
+  for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const bool fluid_j = v.kind[j] == kKindFluid;
     if (!fluid_i && !fluid_j) return;  // boundary-boundary pairs do not interact
     const Real r2 = Real(r2d);
@@ -93,8 +91,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       if (fluid_j || Ddt == kDdtFourtakasFull) {
         Real psi = rhoi - rhoj;
         if constexpr (Ddt == kDdtFourtakas || Ddt == kDdtFourtakasFull) {
-          const Real base = Real(1) + dot(p.ddt_g, dx);
-          psi -= p.eos.rho0 * (fpow(base, Real(1) / p.eos.gamma) - Real(1));
+          psi -= p.eos.rho0 * fpow1pm1(dot(p.ddt_g, dx), Real(1) / p.eos.gamma);
         }
         ddt += psi * fac * r2 / (r2 + p.eta2) * (mj / rhoj);
       }

@@ -22,8 +22,7 @@ FIBERSPH_INL ShiftSums<Real> shifting_sums(unsigned i, const ParticleView<Real>&
                                            const SphParams<Real>& p, const Kernel& k, int mode) {
   Vec3<Real> gc{0, 0, 0};
   Real divr = 0;
-  for_each_neighbour(g, cell_begin, cell_end, v.pos, v.pos[i], [&](unsigned j, const Vec3d& dxd, double r2d) {
-    if (r2d >= double(p.support2) || j == i) return;
+  for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const std::uint8_t kj = v.kind[j];
     // gradC (the crowding) uses the neighbours the mode allows; divr (the surface test) uses all.
     const bool counts = kj == kKindFluid || mode == 3 || (mode == 2 && kj == kKindMovingBound);

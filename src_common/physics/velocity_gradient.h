@@ -81,11 +81,9 @@ template <class Real, class Kernel>
 FIBERSPH_INL Mat3<Real> velocity_gradient(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
                                           const unsigned* cell_begin, const unsigned* cell_end,
                                           const SphParams<Real>& p, const Kernel& k, bool correct, bool two_d) {
-  const Vec3d pi = v.pos[i];
   const Vec3<Real> vi = v.vel[i];
   VelGradSums<Real> sums(correct);
-  for_each_neighbour(g, cell_begin, cell_end, v.pos, pi, [&](unsigned j, const Vec3d& dxd, double r2d) {
-    if (r2d >= double(p.support2) || j == i) return;
+  for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const bool fluid_j = v.kind[j] == kKindFluid;
     if (!sums.uses(fluid_j)) return;
     const Vec3<Real> dx = vcast<Real>(dxd);  // x_a - x_b

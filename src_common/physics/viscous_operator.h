@@ -40,8 +40,7 @@ FIBERSPH_INL Vec3<Real> viscous_operator(unsigned i, const ParticleView<Real>& v
   Vec3<Real> acc{0, 0, 0};
   if (v.kind[i] != kKindFluid) return acc;
   const Vec3<Real> ui = u[i];
-  for_each_neighbour(g, cell_begin, cell_end, v.pos, v.pos[i], [&](unsigned j, const Vec3d& dxd, double r2d) {
-    if (r2d >= double(p.support2) || j == i) return;
+  for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const bool fluid_j = v.kind[j] == kKindFluid;
     const Real r2 = Real(r2d);
     const Real fac = k.fac(fsqrt(r2));

@@ -20,10 +20,10 @@ template <class Real> struct StateArrays {
   std::uint16_t* mk;
   std::uint32_t* idp;
   std::uint8_t* excl;  // ExclusionReason, set when a particle must leave the run
-  // Verlet: previous step. Symplectic: state at the start of the step.
+  // Verlet: previous step. Symplectic: state at the start of the step (the corrector moves
+  // particles on from the predicted position, so the start position is not kept).
   Vec3<Real>* velm1;
   Real* rhom1;
-  Vec3d* pospre;
   Vec3<Real>* velpre;
   Real* rhopre;
   // Rates of the last interaction pass.
@@ -47,8 +47,10 @@ template <class Real> struct StateArrays {
   Sym3<Real>* dorient;
   Mat3<Real>* vgrad;
   std::uint32_t* orient_fix;
+  // Single precision only (else null): positions relative to their cells at the last sort.
+  CellPos* pc;
 
-  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind, mk, visc, tau}; }
+  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind, mk, visc, tau, pc}; }
 };
 
 }  // namespace fsph

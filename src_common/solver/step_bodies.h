@@ -23,6 +23,13 @@ template <class Real, class Kernel> struct Neighbours {
   Kernel k;
 };
 
+// Single precision: every particle's position relative to its cell, after each sort.
+template <class Real> struct CellPosBody {
+  StateArrays<Real> a;
+  CellGrid g;
+  FIBERSPH_INL void operator()(unsigned i) const { a.pc[i] = g.cell_pos(a.pos[i]); }
+};
+
 template <class Real> struct PressureBody {
   StateArrays<Real> a;
   TaitEos<Real> eos;
@@ -158,7 +165,6 @@ template <class Real> struct VerletBody {
 template <class Real> struct SaveStartBody {  // symplectic: remember the state at the start of the step
   StateArrays<Real> a;
   FIBERSPH_INL void operator()(unsigned i) const {
-    a.pospre[i] = a.pos[i];
     a.velpre[i] = a.vel[i];
     a.rhopre[i] = a.rho[i];
   }
@@ -171,7 +177,7 @@ template <class Real> struct SymplecticPredictBody {
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
       const FluidUpdate<Real> u = symplectic_predict(a.velpre[i], a.rhopre[i], a.ace[i], a.arho[i], dt);
-      a.pos[i] = a.pospre[i] + u.dpos;
+      a.pos[i] = a.pos[i] + u.dpos;
       a.vel[i] = u.vel;
       a.rho[i] = u.rho;
     } else {
@@ -188,7 +194,7 @@ template <class Real> struct SymplecticCorrectBody {
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
       const FluidUpdate<Real> u = symplectic_correct(a.velpre[i], a.rhopre[i], a.rho[i], a.ace[i], a.arho[i], dt);
-      a.pos[i] = a.pospre[i] + u.dpos;
+      a.pos[i] = a.pos[i] + u.dpos;
       a.vel[i] = u.vel;
       a.rho[i] = u.rho;
     } else {

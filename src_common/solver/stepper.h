@@ -108,8 +108,17 @@ template <class Real, class Backend> class Stepper {
     b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max)});
   }
 
-  StepInfo step_verlet(double t) {
+  // Sort into cells; single precision then rebuilds the cell-relative positions.
+  void sort() {
     b_.sort_cells();
+    if constexpr (sizeof(Real) == sizeof(float)) {
+      const StateArrays<Real> a = b_.arrays();
+      b_.for_each(a.n, CellPosBody<Real>{a, b_.grid()});
+    }
+  }
+
+  StepInfo step_verlet(double t) {
+    sort();
     double ma, mv;
     rates(ma, mv);
     const StepInfo si = pick_dt(ma, mv);
@@ -128,7 +137,7 @@ template <class Real, class Backend> class Stepper {
   }
 
   StepInfo step_symplectic(double t) {
-    b_.sort_cells();
+    sort();
     StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, SaveStartBody<Real>{a});
     if (orient_) b_.for_each(a.n, OrientSaveStartBody<Real>{a});
@@ -143,7 +152,7 @@ template <class Real, class Backend> class Stepper {
       count_orient_corrections();
     }
     // Re-sort so the corrector sees exact neighbour lists at the predicted positions.
-    b_.sort_cells();
+    sort();
     rates(ma, mv);
     a = b_.arrays();
     b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});

@@ -1,6 +1,9 @@
 // Kernel normalisation, derivative consistency and the discrete gradient identities.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "physics/eos.h"
 #include "physics/kernels.h"
 
@@ -115,4 +118,23 @@ TEST(Eos, TaitRoundTripAndReference) {
   EXPECT_NEAR(e.sound_speed2(rho0), c0 * c0, 1e-9);
   const TaitEos<float> ef{1000.f, float(e.b), 7.f};
   EXPECT_NEAR(ef.pressure(1010.f), e.pressure(1010.0), 1e-4 * e.pressure(1010.0));
+}
+
+// The hydrostatic density term of Fourtakas diffusion, rho0 ((1 + x)^(1/gamma) - 1): the float
+// series is as accurate as float allows (better than powf(1 + x) - 1, which loses the digits of
+// x to 1 + x), and double is pow itself.
+TEST(Eos, HydrostaticRootSeriesMatchesPow) {
+  for (double a : {1.0 / 7, 1.0 / 3, 1.0 / 1.4}) {
+    double worst_series = 0, worst_pow = 0;
+    for (double x = -0.05; x <= 0.05; x += 1.3e-4) {
+      const double exact = std::expm1(a * std::log1p(x));
+      if (x == 0) continue;
+      const double e = std::abs(double(fpow1pm1(float(x), float(a))) - exact) / std::abs(exact);
+      double& worst = std::abs(x) < 1e-2 ? worst_series : worst_pow;
+      worst = std::max(worst, e);
+      EXPECT_EQ(fpow1pm1(x, a), std::pow(1 + x, a) - 1);
+    }
+    EXPECT_LT(worst_series, 4e-7) << "a = " << a;  // a few float ulps of the result
+    EXPECT_LT(worst_pow, 5e-5) << "a = " << a;     // powf(1 + x) - 1 cancels: 6e-8 / (a x)
+  }
 }

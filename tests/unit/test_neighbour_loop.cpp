@@ -1,0 +1,115 @@
+// The single-precision neighbour loop (cell-relative float positions) finds the same pairs at
+// the same distances as the double one, across periods, at grid edges and far from the origin.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "neighbours/cell_grid_setup.h"
+
+using namespace fsph;
+
+namespace {
+
+struct Sorted {
+  std::vector<Vec3d> pos;
+  std::vector<CellPos> pc;
+  std::vector<unsigned> begin, end;
+};
+
+// Particles sorted by cell, with the cell ranges both loops read.
+Sorted sort_into(const CellGrid& g, std::vector<Vec3d> pos) {
+  std::sort(pos.begin(), pos.end(), [&](const Vec3d& a, const Vec3d& b) { return g.cell_of(a) < g.cell_of(b); });
+  Sorted s;
+  s.pos = pos;
+  const unsigned nc = g.ncells();
+  s.begin.assign(nc, unsigned(pos.size()));
+  s.end.assign(nc, 0);
+  for (unsigned i = 0; i < pos.size(); ++i) s.pc.push_back(g.cell_pos(pos[i]));
+  // Lower bounds: empty cells start where the next one does, as the engines build them.
+  unsigned k = 0;
+  for (unsigned c = 0; c < nc; ++c) {
+    while (k < pos.size() && g.cell_of(pos[k]) < c) ++k;
+    s.begin[c] = k;
+  }
+  for (unsigned c = 0; c < nc; ++c) s.end[c] = c + 1 < nc ? s.begin[c + 1] : unsigned(pos.size());
+  return s;
+}
+
+// Checks every particle's neighbour list (r < support) from both loops.
+void expect_same_pairs(const DomainBox& d, double h, int dim, int reach, const std::vector<Vec3d>& pos) {
+  const CellGrid g = make_cell_grid(d, h, dim, reach);
+  const Sorted s = sort_into(g, pos);
+  const double support2 = 4 * h * h;
+  std::size_t pairs = 0;
+  for (unsigned i = 0; i < s.pos.size(); ++i) {
+    std::map<unsigned, Vec3d> ref;
+    for_each_neighbour_abs(g, s.begin.data(), s.end.data(), s.pos.data(), s.pos[i], [&](unsigned j, const Vec3d& dx, double r2) {
+      if (r2 < support2 && j != i) ref[j] = dx;
+    });
+    std::map<unsigned, Vec3<float>> got;
+    for_each_neighbour_rel(g, s.begin.data(), s.end.data(), s.pc.data(), i, float(support2),
+                           [&](unsigned j, const Vec3<float>& dx, float r2) {
+                             EXPECT_LT(r2, float(support2));
+                             EXPECT_NE(j, i);
+                             EXPECT_TRUE(got.emplace(j, dx).second) << "pair " << i << "-" << j << " seen twice";
+                           });
+    // Pairs at the support edge may fall either way in float; every other pair must match.
+    for (const auto& [j, dx] : ref) {
+      const double r = std::sqrt(norm2(dx));
+      const auto it = got.find(j);
+      if (it == got.end()) {
+        EXPECT_GT(r, 2 * h * (1 - 1e-6)) << "pair " << i << "-" << j << " missed at r/h " << r / h;
+        continue;
+      }
+      ++pairs;
+      for (double e : {it->second.x - dx.x, it->second.y - dx.y, it->second.z - dx.z})
+        EXPECT_LT(std::abs(e), 1e-6 * h) << "pair " << i << "-" << j;
+    }
+    for (const auto& [j, dx] : got) {
+      if (!ref.count(j)) {
+        EXPECT_GT(std::sqrt(norm2(vcast<double>(dx))), 2 * h * (1 - 1e-6)) << "extra pair " << i << "-" << j;
+      }
+    }
+  }
+  EXPECT_GT(pairs, 10 * pos.size());  // the test saw real neighbourhoods
+}
+
+std::vector<Vec3d> random_in(const DomainBox& d, int n, int dim, unsigned seed, double outside = 0) {
+  std::mt19937 rng(seed);
+  std::vector<Vec3d> p;
+  for (int k = 0; k < n; ++k) {
+    double x[3];
+    for (int a = 0; a < 3; ++a) {
+      const double L = d.max[a] - d.min[a];
+      std::uniform_real_distribution<double> u(d.min[a] - outside * L, d.max[a] + outside * L);
+      x[a] = dim == 2 && a == 1 ? d.min[1] : u(rng);
+    }
+    p.push_back({x[0], x[1], x[2]});
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleFarFromOrigin) {
+  // 1 km from the origin, where absolute float positions would be off by 3e-5 m (h / 100).
+  const DomainBox d{{1000, 2000, -500}, {1000.06, 2000.05, -499.96}, {0, 0, 0}};
+  for (int reach : {1, 2}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 7));
+}
+
+TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleAcrossPeriods) {
+  const DomainBox d{{-0.03, 0, 0.2}, {0.03, 0.04, 0.25}, {1, 1, 0}};
+  for (int reach : {1, 2}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 11));
+  const DomainBox d2{{5, 0, 0}, {5.05, 0, 0.04}, {1, 0, 1}};
+  for (int reach : {1, 2}) expect_same_pairs(d2, 0.004, 2, reach, random_in(d2, 800, 2, 13));
+}
+
+TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleOutsideTheGrid) {
+  // Particles beyond the domain are clamped into the edge cells by both loops.
+  const DomainBox d{{0, 0, 0}, {0.05, 0.05, 0.05}, {0, 0, 0}};
+  expect_same_pairs(d, 0.005, 3, 2, random_in(d, 1500, 3, 17, 0.05));
+}
