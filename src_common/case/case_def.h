@@ -83,6 +83,7 @@ struct Parameters {
   double visc_dt_coef = 0.125;  // C_visc of the viscous time step
   std::string nn_viscous_form = "laminar";  // laminar | stress (parameter NNViscousForm)
   int velocity_gradient_correction = 0;     // parameter VelocityGradientCorrection 0|1
+  std::string nn_viscosity_mean = "harmonic";  // harmonic | arithmetic (parameter NNViscosityMean)
   // Every <parameter> as written (key -> value, line), for extensions and for run.json.
   std::map<std::string, std::pair<std::string, int>> raw;
 };

@@ -138,6 +138,12 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     if (v != "laminar" && v != "stress")
       x_.fail(n, "value", "NNViscousForm = " + value + " is not known", "laminar, stress");
     p_.nn_viscous_form = v;
+  } else if (key == "NNViscosityMean") {
+    std::string v = value;
+    std::transform(v.begin(), v.end(), v.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    if (v != "arithmetic" && v != "harmonic")
+      x_.fail(n, "value", "NNViscosityMean = " + value + " is not known", "arithmetic, harmonic");
+    p_.nn_viscosity_mean = v;
   } else if (key == "VelocityGradientCorrection") {
     p_.velocity_gradient_correction = pick(0, 1, "0 (off), 1 (on)");
   } else if (key == "RheologyTreatment") {  // DualSPHysics-NNewtonian; nothing to store

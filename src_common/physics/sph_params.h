@@ -19,6 +19,7 @@ template <class Real> struct PhaseTable {
   signed char phase_of_mk[kMaxPhaseMk];  // -1: not a non-Newtonian fluid
   Real visco_bound_factor;
   int vgrad_correction;                  // 1: kernel-gradient corrected velocity gradient
+  int harmonic_mean;                     // 1: pair viscosity of the laminar form is the harmonic mean
   int two_d;
 };
 

@@ -28,7 +28,11 @@ FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const Sp
     return Real(4) * (fluid_j ? p.visco : p.visco_bound) / (rhoi + rhoj);
   } else {
     const Real mui = v.visc[i];
-    const Real mu_sum = fluid_j ? mui + v.visc[j] : Real(2) * mui * p.nn.visco_bound_factor;
+    if (!fluid_j) return Real(2) * mui * p.nn.visco_bound_factor / (rhoi * rhoj);
+    const Real muj = v.visc[j];
+    // Harmonic: 4 mu_a mu_b / (mu_a + mu_b), the flux-continuous pair value where mu jumps
+    // (a yield surface); both are mu_a + mu_b for equal viscosities.
+    const Real mu_sum = !p.nn.harmonic_mean ? mui + muj : mui + muj > Real(0) ? Real(4) * mui * muj / (mui + muj) : Real(0);
     return mu_sum / (rhoi * rhoj);
   }
 }

@@ -28,3 +28,30 @@ TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
   p.nn.visco_bound_factor = 0;
   EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(w, p, 0, 1, true)), 8.0 / (1000.0 * 1010.0));
 }
+
+// NNViscosityMean: the harmonic pair viscosity 4 mu_a mu_b / (mu_a + mu_b) equals the arithmetic
+// mu_a + mu_b for equal viscosities, and across a contrast is set by the smaller one (a sheared
+// particle next to a plug shears at its own viscosity), as series conduction across a jump.
+TEST(WallViscosity, HarmonicPairViscosity) {
+  const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
+  const Vec3<double> vel[2] = {{1, 0, 0}, {0, 0, 0}};
+  const double rho[2] = {1000, 1000}, press[2] = {0, 0};
+  const std::uint8_t kind[2] = {kKindFluid, kKindFluid};
+  const std::uint16_t mk[2] = {0, 0};
+  SphParams<double> p{};
+  p.nn.visco_bound_factor = 1;
+  const double r2 = 1000.0 * 1000.0;
+  for (double contrast : {1.0, 10.0, 1e4, 1e8}) {
+    const double visc[2] = {2.0, 2.0 * contrast};
+    const ParticleView<double> v{2, pos, vel, rho, press, kind, mk, visc, nullptr};
+    p.nn.harmonic_mean = 0;
+    EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, true)), 2.0 * (1 + contrast) / r2);
+    p.nn.harmonic_mean = 1;
+    const double h = laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, true);
+    EXPECT_NEAR(h, 16.0 * contrast / (2.0 * (1 + contrast)) / r2, 1e-15 * h);
+    EXPECT_LE(h, 4.0 * 2.0 / r2 * (1 + 1e-12));  // never above twice the smaller viscosity
+  }
+  const double zero[2] = {0.0, 0.0};  // no viscosity at all: no NaN
+  const ParticleView<double> z{2, pos, vel, rho, press, kind, mk, zero, nullptr};
+  EXPECT_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(z, p, 0, 1, true)), 0.0);
+}
