@@ -83,6 +83,13 @@ struct Parameters {
   double visc_dt_coef = 0.125;  // C_visc of the viscous time step
   std::string nn_viscous_form = "laminar";  // laminar | stress (parameter NNViscousForm)
   int velocity_gradient_correction = 0;     // parameter VelocityGradientCorrection 0|1
+  // Backward-Euler viscous term solved by preconditioned CG (parameters ViscoImplicit*, README).
+  int visco_implicit = 0;                   // ViscoImplicit 0|1
+  double visco_implicit_tol = 1e-6;         // ViscoImplicitTolerance: |r| / |v*| to reach
+  int visco_implicit_max_iter = 1000;       // ViscoImplicitMaxIter: a solve that needs more stops the run
+  int visco_implicit_picard = 0;            // ViscoImplicitPicard: viscosity updates from the iterate (0: lagged)
+  std::string visco_implicit_precond = "jacobi";  // ViscoImplicitPrecond: jacobi | chebyshev
+  int visco_implicit_precond_degree = 4;    // ViscoImplicitPrecondDegree: operator applications of chebyshev
   // Every <parameter> as written (key -> value, line), for extensions and for run.json.
   std::map<std::string, std::pair<std::string, int>> raw;
 };

@@ -140,6 +140,23 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     p_.nn_viscous_form = v;
   } else if (key == "VelocityGradientCorrection") {
     p_.velocity_gradient_correction = pick(0, 1, "0 (off), 1 (on)");
+  } else if (key == "ViscoImplicit") {
+    p_.visco_implicit = pick(0, 1, "0 (explicit viscous term), 1 (implicit, backward Euler)");
+  } else if (key == "ViscoImplicitTolerance") {
+    p_.visco_implicit_tol = num();
+    if (!(p_.visco_implicit_tol > 0 && p_.visco_implicit_tol < 1)) bad("a relative residual 0 < tol < 1, e.g. 1e-6");
+  } else if (key == "ViscoImplicitMaxIter") {
+    p_.visco_implicit_max_iter = pick(1, 1000000, "an integer 1 .. 1000000");
+  } else if (key == "ViscoImplicitPicard") {
+    p_.visco_implicit_picard = pick(0, 100, "0 (viscosity lagged from the start of the update) .. 100");
+  } else if (key == "ViscoImplicitPrecond") {
+    std::string v = value;
+    std::transform(v.begin(), v.end(), v.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    if (v != "jacobi" && v != "chebyshev")
+      x_.fail(n, "value", "ViscoImplicitPrecond = " + value + " is not known", "jacobi, chebyshev");
+    p_.visco_implicit_precond = v;
+  } else if (key == "ViscoImplicitPrecondDegree") {
+    p_.visco_implicit_precond_degree = pick(1, 32, "an integer 1 .. 32");
   } else if (key == "RheologyTreatment") {  // DualSPHysics-NNewtonian; nothing to store
     pick(1, 2, "1 (single-phase), 2 (single and multi-phase)");
   } else if (key == "VelocityGradientType") {  // DualSPHysics-NNewtonian; nothing to store
@@ -185,8 +202,7 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     (key[13] == 'i' ? p_.posmin : p_.posmax)[key[11] - 'X'] = {DomainBound::Mode::absolute, num()};
     resize_old_ = true;
   } else if (std::find_if(std::begin(kLater), std::end(kLater), [&](const char* k) { return key == k; }) !=
-                 std::end(kLater) ||
-             key.rfind("ViscoImplicit", 0) == 0) {
+                 std::end(kLater)) {
     // read later from raw
   } else if (std::find_if(std::begin(kNoEffect), std::end(kNoEffect), [&](const char* k) { return key == k; }) !=
              std::end(kNoEffect)) {

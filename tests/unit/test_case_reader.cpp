@@ -132,7 +132,12 @@ const char* kGood = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
             <parameter key="Engine" value="GPU" />
             <parameter key="RheologyTreatment" value="2" />
             <parameter key="VelocityGradientType" value="1" />
+            <parameter key="ViscoImplicit" value="1" />
             <parameter key="ViscoImplicitTolerance" value="1e-8" />
+            <parameter key="ViscoImplicitMaxIter" value="200" />
+            <parameter key="ViscoImplicitPicard" value="2" />
+            <parameter key="ViscoImplicitPrecond" value="Chebyshev" />
+            <parameter key="ViscoImplicitPrecondDegree" value="3" />
             <parameter key="Precision" value="double" />
             <simulationdomain>
                 <posmin x="0.5" y="default - 0.1" z="default" />
@@ -249,6 +254,12 @@ TEST(CaseReader, ReadsEverySection) {
   EXPECT_EQ(p.posmax[1].mode, DomainBound::Mode::default_percent);
   EXPECT_DOUBLE_EQ(p.posmax[1].value, 10);
   EXPECT_DOUBLE_EQ(p.posmax[2].value, 50);
+  EXPECT_EQ(p.visco_implicit, 1);
+  EXPECT_DOUBLE_EQ(p.visco_implicit_tol, 1e-8);
+  EXPECT_EQ(p.visco_implicit_max_iter, 200);
+  EXPECT_EQ(p.visco_implicit_picard, 2);
+  EXPECT_EQ(p.visco_implicit_precond, "chebyshev");
+  EXPECT_EQ(p.visco_implicit_precond_degree, 3);
   // Every parameter is kept as written; '#' ones are commented out.
   ASSERT_TRUE(p.raw.count("ViscoImplicitTolerance"));
   EXPECT_EQ(p.raw.at("ViscoImplicitTolerance").first, "1e-8");
@@ -273,6 +284,7 @@ TEST(CaseReader, DefaultsFollowDualSPHysics) {
   EXPECT_EQ(c.params.kernel, d.kernel);
   EXPECT_DOUBLE_EQ(c.params.time_max, d.time_max);
   EXPECT_EQ(c.params.engine, "auto");
+  EXPECT_EQ(c.params.visco_implicit, 0);  // explicit viscosity unless asked
   EXPECT_EQ(c.mk_boundcount, 240);
   EXPECT_EQ(c.commands.back().boxfill, std::vector<std::string>{"solid"});  // boxfill defaults to solid
   EXPECT_TRUE(c.warnings.empty());
@@ -407,6 +419,14 @@ TEST(CaseReader, InlineBrokenVariants) {
       {R"(key="VerletSteps" value="30")", R"(key="VerletSteps" value="0")", "parameter", "value", ">= 1"},
       {R"(key="Visco" value="1e-6")", R"(key="Visco" value="-1e-6")", "parameter", "value", ">= 0"},
       {R"(key="Visco" value="1e-6")", R"(key="Visco" value="1e-6x")", "parameter", "value", "decimal"},
+      {R"(key="ViscoImplicit" value="1")", R"(key="ViscoImplicit" value="2")", "parameter", "value", "1 (implicit"},
+      {R"(key="ViscoImplicitTolerance" value="1e-8")", R"(key="ViscoImplicitTolerance" value="0")", "parameter", "value", "0 < tol < 1"},
+      {R"(key="ViscoImplicitTolerance" value="1e-8")", R"(key="ViscoImplicitTolerance" value="1")", "parameter", "value", "0 < tol < 1"},
+      {R"(key="ViscoImplicitMaxIter" value="200")", R"(key="ViscoImplicitMaxIter" value="0")", "parameter", "value", "1 .. 1000000"},
+      {R"(key="ViscoImplicitMaxIter" value="200")", R"(key="ViscoImplicitMaxIter" value="2.5")", "parameter", "value", "integer"},
+      {R"(key="ViscoImplicitPicard" value="2")", R"(key="ViscoImplicitPicard" value="-1")", "parameter", "value", "lagged"},
+      {R"(key="ViscoImplicitPrecond" value="Chebyshev")", R"(key="ViscoImplicitPrecond" value="ilu")", "parameter", "value", "jacobi, chebyshev"},
+      {R"(key="ViscoImplicitPrecondDegree" value="3")", R"(value="0" key="ViscoImplicitPrecondDegree")", "parameter", "value", "1 .. 32"},
       {R"(key="RhopOutMin" value="500")", R"(key="RhopOutMin" value="2500")", "parameter", "value", "RhopOutMin < RhopOutMax"},
       {R"(<lattice bound="1" fluid="2" />)", R"(<lattice bound="3" fluid="2" />)", "lattice", "bound", "body-centred"},
       {R"(<cflnumber value=".2" />)", R"(<cflnumber value="1.5" />)", "cflnumber", "value", "<= 1"},
@@ -463,4 +483,14 @@ TEST(CaseReader, ShippedXmlCases) {
     EXPECT_GT(g.count(kFluid), 0u);
   }
   if (n == 0) GTEST_SKIP() << "xml_cases/ holds no .xml yet";
+}
+
+// ViscoImplicit* keys are real parameters now: a misspelt one is an unknown key, not kept silently.
+TEST(CaseReader, MisspeltViscoImplicitKeyWarns) {
+  const std::string xml = replace_once(kGood, R"(<parameter key="ViscoImplicitPicard" value="2" />)",
+                                       R"(<parameter key="ViscoImplicitPicards" value="2" />)");
+  const CaseDef c = read_case_string(xml, "W.xml");
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("unknown parameter ViscoImplicitPicards"), std::string::npos) << c.warnings[0];
+  EXPECT_EQ(c.params.visco_implicit_picard, 0);
 }
