@@ -1,0 +1,226 @@
+// Loop bodies of the implicit viscous solve (physics/implicit_viscosity.h) and of the time
+// integration split around it: a kick without the viscous term gives v* (also kept as the right-hand
+// side), the solve replaces v* by v in place, and the rest of the update (positions from the solved
+// velocity, densities) follows. Used only with ViscoImplicit = 1; the explicit bodies are untouched.
+#pragma once
+#include "physics/implicit_viscosity.h"
+#include "physics/integrators.h"
+#include "solver/state_arrays.h"
+#include "solver/step_bodies.h"
+
+namespace fsph {
+
+// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Wall entries stay zero in
+// every vector but rhs, which is zero there too.
+template <class Real> struct KrylovArrays {
+  Vec3<Real>* rhs;  // v*
+  Vec3<Real>* r;    // residual v* - M v
+  Vec3<Real>* p;    // search direction
+  Vec3<Real>* q;    // M p (and the Chebyshev inner products)
+  Real* dinv;       // 1 / M_aa (0 on walls)
+  Vec3<Real>* z;    // Chebyshev only (else null): preconditioned residual
+  Vec3<Real>* cd;   //   inner update direction
+  Vec3<Real>* cr;   //   inner residual
+};
+
+// --- integration split around the solve ---
+
+// Verlet: v* = v- + 2 dt a (v + dt a on Euler steps), a without the viscous term; velm1 takes v.
+template <class Real> struct ImplicitVerletKick {
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  double dt;
+  bool euler;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) {
+      kv.rhs[i] = Vec3<Real>{0, 0, 0};
+      return;
+    }
+    const Vec3<Real> vs = verlet_fluid(a.vel[i], a.velm1[i], a.rho[i], a.rhom1[i], a.ace[i], a.arho[i], dt, euler).vel;
+    a.velm1[i] = a.vel[i];
+    a.vel[i] = vs;
+    kv.rhs[i] = vs;
+  }
+};
+
+// Verlet after the solve: x+ = x + v dt + (a + a_visc) dt^2 / 2 with a_visc = (v+ - v*) / theta
+// the viscous acceleration the solve applied, and the densities.
+template <class Real> struct ImplicitVerletFinish {
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  double dt;
+  bool euler;
+  Real rho0;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) {
+      const Real inv_theta = Real(1.0 / (euler ? dt : 2 * dt));
+      const Vec3<Real> ace = a.ace[i] + inv_theta * (a.vel[i] - kv.rhs[i]);
+      // velm1 holds the velocity at the start of the step since the kick.
+      const FluidUpdate<Real> u = verlet_fluid(a.velm1[i], a.velm1[i], a.rho[i], a.rhom1[i], ace, a.arho[i], dt, euler);
+      a.pos[i] = a.pos[i] + u.dpos;
+      a.rhom1[i] = a.rho[i];
+      a.rho[i] = u.rho;
+    } else {
+      const Real r = verlet_bound_rho(a.rho[i], a.rhom1[i], a.arho[i], dt, euler, rho0);
+      a.rhom1[i] = a.rho[i];
+      a.rho[i] = r;
+    }
+  }
+};
+
+// Symplectic: v* = v_start + h a, a without the viscous term (h = dt/2 predictor, dt corrector).
+template <class Real> struct ImplicitSymplecticKick {
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  double h;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) {
+      kv.rhs[i] = Vec3<Real>{0, 0, 0};
+      return;
+    }
+    const Vec3<Real> vs = a.velpre[i] + Real(h) * a.ace[i];
+    a.vel[i] = vs;
+    kv.rhs[i] = vs;
+  }
+};
+
+// Predictor after the solve: positions and densities as SymplecticPredictBody (they do not depend on v).
+template <class Real> struct ImplicitSymplecticPredictFinish {
+  StateArrays<Real> a;
+  double dt;
+  Real rho0;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) {
+      const FluidUpdate<Real> u = symplectic_predict(a.velpre[i], a.rhopre[i], a.ace[i], a.arho[i], dt);
+      a.pos[i] = a.pospre[i] + u.dpos;
+      a.rho[i] = u.rho;
+    } else {
+      const Real r = a.rhopre[i] + Real(0.5 * dt) * a.arho[i];
+      a.rho[i] = r < rho0 ? rho0 : r;
+    }
+  }
+};
+
+// Corrector after the solve: x+ = x_start + dt (v_start + v+)/2 with the solved v+, densities.
+template <class Real> struct ImplicitSymplecticCorrectFinish {
+  StateArrays<Real> a;
+  double dt;
+  Real rho0;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) {
+      const Vec3<Real> v0 = a.velpre[i], v = a.vel[i];
+      a.pos[i] = a.pospre[i] + Vec3d{0.5 * dt * (double(v0.x) + double(v.x)), 0.5 * dt * (double(v0.y) + double(v.y)),
+                                     0.5 * dt * (double(v0.z) + double(v.z))};
+      a.rho[i] = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
+    } else {
+      const Real r = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
+      a.rho[i] = r < rho0 ? rho0 : r;
+    }
+  }
+};
+
+// --- the Krylov loop's bodies ---
+
+template <class Real, class Kernel, int Visco> struct ImplicitDiagBody {  // dinv = 1 / M_aa
+  StateArrays<Real> a;
+  Neighbours<Real, Kernel> nb;
+  KrylovArrays<Real> kv;
+  Real theta;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) {
+      kv.dinv[i] = Real(0);
+      return;
+    }
+    const Real d = viscous_operator_diagonal<Real, Kernel, Visco>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
+    kv.dinv[i] = Real(1) / (Real(1) - theta * d);
+  }
+};
+
+template <class Real, class Kernel, int Visco> struct ImplicitResidualBody {  // r = v* - M v
+  StateArrays<Real> a;
+  Neighbours<Real, Kernel> nb;
+  KrylovArrays<Real> kv;
+  Real theta;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) {
+      kv.r[i] = Vec3<Real>{0, 0, 0};
+      return;
+    }
+    const Vec3<Real> mv = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), a.vel, nb.grid, nb.cell_begin,
+                                                                     nb.cell_end, nb.p, nb.k, theta);
+    kv.r[i] = kv.rhs[i] - mv;
+  }
+};
+
+template <class Real, class Kernel, int Visco> struct ImplicitApplyBody {  // out = M in (in: zero on walls)
+  StateArrays<Real> a;
+  Neighbours<Real, Kernel> nb;
+  const Vec3<Real>* in;
+  Vec3<Real>* out;
+  Real theta;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    out[i] = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), in, nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k, theta);
+  }
+};
+
+// Reduction terms (Backend::sum_over), accumulated in double whatever Real is.
+template <class Real> FIBERSPH_INL double ddot(const Vec3<Real>& x, const Vec3<Real>& y) {
+  return double(x.x) * double(y.x) + double(x.y) * double(y.y) + double(x.z) * double(y.z);
+}
+template <class Real> struct DotTerm {  // x . y
+  const Vec3<Real>* x;
+  const Vec3<Real>* y;
+  FIBERSPH_INL double operator()(unsigned i) const { return ddot(x[i], y[i]); }
+};
+template <class Real> struct JacobiDotTerm {  // r . D^-1 r
+  const Vec3<Real>* r;
+  const Real* dinv;
+  FIBERSPH_INL double operator()(unsigned i) const { return double(dinv[i]) * ddot(r[i], r[i]); }
+};
+
+// v += alpha p, r -= alpha q (fluid only: walls keep their velocity).
+template <class Real> struct CgStepBody {
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  Real alpha;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) return;
+    a.vel[i] += alpha * kv.p[i];
+    kv.r[i] += (-alpha) * kv.q[i];
+  }
+};
+
+// p = z + beta p, z = D^-1 r (Jacobi, not stored) or kv.z; beta < 0: the first direction p = z.
+template <class Real> struct CgDirectionBody {
+  KrylovArrays<Real> kv;
+  Real beta;
+  bool jacobi;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    const Vec3<Real> z = jacobi ? kv.dinv[i] * kv.r[i] : kv.z[i];
+    kv.p[i] = beta < Real(0) ? z : z + beta * kv.p[i];
+  }
+};
+
+// Chebyshev preconditioner z = P(D^-1 M) D^-1 r (Saad, Iterative Methods, alg. 12.1 from zero):
+// start: cr = r, cd = D^-1 r / c, z = cd; then per step, with q = M cd: cr -= q,
+// cd = s1 cd + s2 D^-1 cr, z += cd.
+template <class Real> struct ChebStartBody {
+  KrylovArrays<Real> kv;
+  Real inv_c;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    kv.cr[i] = kv.r[i];
+    kv.cd[i] = (inv_c * kv.dinv[i]) * kv.r[i];
+    kv.z[i] = kv.cd[i];
+  }
+};
+template <class Real> struct ChebStepBody {
+  KrylovArrays<Real> kv;
+  Real s1, s2;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    kv.cr[i] += Real(-1) * kv.q[i];
+    kv.cd[i] = s1 * kv.cd[i] + (s2 * kv.dinv[i]) * kv.cr[i];
+    kv.z[i] += kv.cd[i];
+  }
+};
+
+}  // namespace fsph
