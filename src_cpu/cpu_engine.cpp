@@ -63,6 +63,8 @@ template <class Real> class CpuEngine final : public Engine {
     stress_ = s.visco_kind == kViscoNnStress;
     shifting_ = s.params.shifting != 0;
     fibres_ = s.has_fibres();
+    implicit_ = s.params.visco_implicit != 0;
+    chebyshev_ = implicit_ && s.params.visco_implicit_precond == "chebyshev";
     if (fibres_) {  // runs with fibres only
       orient_.resize(n);
       for (std::size_t i = 0; i < n; ++i) orient_[i] = scast<Real>(s.orient[i]);
@@ -102,6 +104,8 @@ template <class Real> class CpuEngine final : public Engine {
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
     b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(vgrad_) + bytes(orient_fix_);
     b += bytes(cell_begin_) + bytes(cell_end_);
+    b += bytes(kv_rhs_) + bytes(kv_r_) + bytes(kv_p_) + bytes(kv_q_) + bytes(kv_dinv_) + bytes(kv_z_) + bytes(kv_cd_) +
+         bytes(kv_cr_);
     return b / n;
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
@@ -117,6 +121,9 @@ template <class Real> class CpuEngine final : public Engine {
             ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(pospre_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
             ptr(viscdt_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
             ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_)};
+  }
+  KrylovArrays<Real> krylov() {
+    return {ptr(kv_rhs_), ptr(kv_r_), ptr(kv_p_), ptr(kv_q_), ptr(kv_dinv_), ptr(kv_z_), ptr(kv_cd_), ptr(kv_cr_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -137,6 +144,14 @@ template <class Real> class CpuEngine final : public Engine {
     }
     if (prof_.on()) prof_.add("reduce: max", wall_now() - t0);
     return m;
+  }
+  template <class F> double sum_over(unsigned n, const F& f) {
+    const double t0 = prof_.on() ? wall_now() : 0;
+    double t = 0;
+#pragma omp parallel for schedule(static) reduction(+ : t)
+    for (long i = 0; i < long(n); ++i) t += double(f(unsigned(i)));
+    if (prof_.on()) prof_.add("reduce: sum", wall_now() - t0);
+    return t;
   }
   std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
     std::uint64_t t = 0;
@@ -216,6 +231,12 @@ template <class Real> class CpuEngine final : public Engine {
       vgrad_.resize(n);
       orient_fix_.resize(n);
     }
+    if (implicit_) {  // Krylov vectors live within one update: resized, never gathered
+      for (auto* v : {&kv_rhs_, &kv_r_, &kv_p_, &kv_q_}) v->resize(n);
+      kv_dinv_.resize(n);
+      if (chebyshev_)
+        for (auto* v : {&kv_z_, &kv_cd_, &kv_cr_}) v->resize(n);
+    }
   }
 
   SimSetup s_;
@@ -223,9 +244,11 @@ template <class Real> class CpuEngine final : public Engine {
   Stepper<Real, CpuEngine> stepper_;
   CellGrid grid_{};
   std::size_t nfluid_ = 0;
-  bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false;
+  bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false, implicit_ = false, chebyshev_ = false;
   std::uint64_t excluded_[4] = {};
   std::vector<Vec3d> pos_, pospre_, tmp_pos_;
+  std::vector<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_;
+  std::vector<Real> kv_dinv_;
   std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
   std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;

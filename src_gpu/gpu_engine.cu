@@ -6,6 +6,7 @@
 #include <thrust/iterator/counting_iterator.h>
 
 #include <cuda/functional>
+#include <cuda/std/functional>
 
 #include <cstdint>
 #include <cstdlib>
@@ -112,6 +113,9 @@ template <class Real> class GpuEngine final : public Engine {
     stress_ = s.visco_kind == kViscoNnStress;
     shifting_ = s.params.shifting != 0;
     fibres_ = s.has_fibres();
+    implicit_ = s.params.visco_implicit != 0;
+    chebyshev_ = implicit_ && s.params.visco_implicit_precond == "chebyshev";
+    if (implicit_) dsum_d_.resize(1);
     if (fibres_) {  // runs with fibres only
       std::vector<Sym3<Real>> a(n);
       for (std::size_t i = 0; i < n; ++i) a[i] = scast<Real>(s.orient[i]);
@@ -151,7 +155,8 @@ template <class Real> class GpuEngine final : public Engine {
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + key_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
                divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
-               vgrad_.bytes() + orient_fix_.bytes();
+               vgrad_.bytes() + orient_fix_.bytes() + kv_rhs_.bytes() + kv_r_.bytes() + kv_p_.bytes() + kv_q_.bytes() +
+               kv_dinv_.bytes() + kv_z_.bytes() + kv_cd_.bytes() + kv_cr_.bytes();
     return b / double(std::max(1u, n_));
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
@@ -176,6 +181,10 @@ template <class Real> class GpuEngine final : public Engine {
             excl_.data(), velm1_.data(), rhom1_.data(), pospre_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
             arho_.data(), viscdt_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
             orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data()};
+  }
+  KrylovArrays<Real> krylov() {
+    return {kv_rhs_.data(), kv_r_.data(), kv_p_.data(), kv_q_.data(), kv_dinv_.data(), kv_z_.data(), kv_cd_.data(),
+            kv_cr_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -202,6 +211,22 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaMemcpy(&m, max_d_.data(), sizeof(Real), cudaMemcpyDeviceToHost));
     prof_stop("reduce: max", t0);
     return double(m);
+  }
+  // Sum in double on the device (the Krylov dot products, whatever Real is); one scalar comes back.
+  template <class F> double sum_over(unsigned n, const F& f) {
+    if (n == 0) return 0;
+    const double t0 = prof_start();
+    const thrust::counting_iterator<unsigned> first(0);
+    std::size_t bytes = 0;
+    FSPH_CUDA(cub::DeviceReduce::TransformReduce(nullptr, bytes, first, dsum_d_.data(), n, cuda::std::plus<double>{}, f,
+                                                 0.0));
+    cub_tmp_.resize(bytes);
+    FSPH_CUDA(cub::DeviceReduce::TransformReduce(cub_tmp_.data(), bytes, first, dsum_d_.data(), n,
+                                                 cuda::std::plus<double>{}, f, 0.0));
+    double t = 0;
+    FSPH_CUDA(cudaMemcpy(&t, dsum_d_.data(), sizeof t, cudaMemcpyDeviceToHost));
+    prof_stop("reduce: sum", t0);
+    return t;
   }
   std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
     if (n == 0) return 0;
@@ -334,6 +359,12 @@ template <class Real> class GpuEngine final : public Engine {
       vgrad_.resize(n);
       orient_fix_.resize(n);
     }
+    if (implicit_) {  // Krylov vectors live within one update: resized, never gathered
+      for (auto* v : {&kv_rhs_, &kv_r_, &kv_p_, &kv_q_}) v->resize(n);
+      kv_dinv_.resize(n);
+      if (chebyshev_)
+        for (auto* v : {&kv_z_, &kv_cd_, &kv_cr_}) v->resize(n);
+    }
   }
 
   SimSetup s_;
@@ -343,7 +374,7 @@ template <class Real> class GpuEngine final : public Engine {
   CellGrid grid_{};
   unsigned n_ = 0;
   std::size_t nfluid_ = 0;
-  bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false;
+  bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false, implicit_ = false, chebyshev_ = false;
   std::uint64_t excluded_[4] = {};
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
@@ -357,6 +388,9 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<Mat3<Real>> vgrad_;
   DeviceBuffer<unsigned> key_, perm_, cell_begin_;  // sorted cell keys, sort permutation, cell starts
   DeviceBuffer<unsigned long long> counts_d_;
+  DeviceBuffer<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_;  // implicit viscosity only
+  DeviceBuffer<Real> kv_dinv_;
+  DeviceBuffer<double> dsum_d_;
 };
 
 }  // namespace

@@ -75,6 +75,8 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     } else if constexpr (Visco == kViscoLaminar || Visco == kViscoNnLaminar) {
       ace += f * dx;
       ace += laminar_viscous_pair(dv, fac, r2, mj, laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j), p.eta2);
+    } else if constexpr (Visco == kViscoNone) {  // implicit viscosity: solved after the update
+      ace += f * dx;
     } else {  // kViscoNnStress
       ace += f * dx;
       const Real* ti = v.tau + 6 * i;

@@ -8,7 +8,8 @@ namespace fsph {
 
 // 1-3 are DualSPHysics' ViscoTreatment codes; 4 and 5 are the per-particle apparent viscosity
 // of non-Newtonian phases in the variable-viscosity laminar form and the stress-divergence form.
-enum ViscoKind : int { kViscoArtificial = 1, kViscoLaminarSps = 2, kViscoLaminar = 3, kViscoNnLaminar = 4, kViscoNnStress = 5 };
+// kViscoNone: an interaction without a viscous term (implicit viscosity adds it by a solve after the update).
+enum ViscoKind : int { kViscoNone = 0, kViscoArtificial = 1, kViscoLaminarSps = 2, kViscoLaminar = 3, kViscoNnLaminar = 4, kViscoNnStress = 5 };
 
 constexpr int kMaxPhases = 8;
 constexpr int kMaxPhaseMk = 64;

@@ -101,6 +101,27 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
   j["dt"] = {{"min", st.steps ? st.dt_min_seen : 0.0}, {"max", st.dt_max_seen}, {"clamped_to_dtmin", c.dt_clamped},
              {"limited_by", {{"force", c.dt_limit[kDtForce]}, {"courant", c.dt_limit[kDtCourant]},
                              {"viscous", c.dt_limit[kDtViscous]}, {"fixed", c.dt_limit[kDtFixed]}}}};
+  if (s.params.visco_implicit) {
+    const Parameters& p = s.params;
+    const ImplicitStats& x = c.implicit;
+    auto mean = [](std::uint64_t a, std::uint64_t b) { return b ? double(a) / double(b) : 0.0; };
+    j["implicit_viscosity"] = {
+        {"solver", "conjugate gradients"},
+        {"preconditioner", p.visco_implicit_precond == "chebyshev"
+                               ? "chebyshev degree " + std::to_string(p.visco_implicit_precond_degree)
+                               : std::string("jacobi")},
+        {"tolerance", p.visco_implicit_tol},
+        {"max_iterations", p.visco_implicit_max_iter},
+        {"viscosity", p.visco_implicit_picard ? "picard, up to " + std::to_string(p.visco_implicit_picard) + " updates"
+                                              : std::string("lagged")},
+        {"solves", x.solves},
+        {"picard_updates", x.picard_updates},
+        {"iterations_per_step", {{"mean", mean(x.iterations, x.steps)}, {"max", x.max_iter_step}}},
+        {"iterations_per_solve", {{"mean", mean(x.iterations, x.solves)}, {"max", x.max_iter_solve}}},
+        {"operator_applications", x.applications},
+        {"residual_reached", {{"max", x.max_residual}, {"last", x.last_residual}}},
+        {"failure", x.failure}};
+  }
   j["excluded"] = {{"total", c.excluded()}, {"out_of_domain", c.excluded_domain},
                    {"density_out_of_range", c.excluded_rho}, {"not_finite", c.excluded_nonfinite}};
   if (!s.phases.empty()) {
@@ -182,6 +203,11 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
     const auto ts = clock::now();
     const StepInfo si = e.step(st.t);
     st.step_wall += std::chrono::duration<double>(clock::now() - ts).count();
+    if (si.solve_failed) {  // never continue on an unconverged viscous solve
+      status = "diverged: " + e.counters().implicit.failure;
+      ok = false;
+      break;
+    }
     if (!std::isfinite(si.dt) || si.dt <= 0) {
       status = "diverged: time step became " + std::to_string(si.dt) + " at t=" + std::to_string(st.t);
       ok = false;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/snapshot.h"
+#include "solver/implicit_stats.h"
 #include "solver/profile.h"
 #include "solver/sim_setup.h"
 
@@ -17,12 +18,14 @@ struct EngineCounters {
   std::uint64_t dt_limit[4] = {};  // how often each DtLimit decided the step
   std::uint64_t orient_corrections = 0;  // runs with fibres: restore_orientation() corrections, all updates
   std::uint64_t orient_updates = 0;      // orientation updates per particle (1 a step Verlet, 2 Symplectic)
+  ImplicitStats implicit;                // ViscoImplicit runs: solver totals
   std::uint64_t excluded() const { return excluded_domain + excluded_rho + excluded_nonfinite; }
 };
 
 struct StepInfo {
   double dt;
   int limit;  // DtLimit
+  bool solve_failed = false;  // an implicit viscous solve did not converge (counters().implicit.failure says why)
 };
 
 class Engine {

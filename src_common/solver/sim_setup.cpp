@@ -261,6 +261,24 @@ void check_viscous_step(const CaseDef& c, const SimSetup& s, const ViscositySour
   }
 }
 
+// ViscoImplicit applies to the laminar forms of a physical viscosity (the operator of
+// physics/viscous_operator.h, symmetric for conjugate gradients); anything else is refused here.
+void check_implicit(const CaseDef& c, const SimSetup& s) {
+  const Parameters& p = c.params;
+  if (!p.visco_implicit) return;
+  const int line = param_line(p, "ViscoImplicit");
+  if (s.visco_kind == kViscoArtificial)
+    throw CaseError(c.file, line, "parameter", "value",
+                    "ViscoImplicit = 1 needs a physical viscosity, but ViscoTreatment is 1 (artificial viscosity, "
+                    "which stays explicit)",
+                    "ViscoImplicit 0, or ViscoTreatment 3 (laminar) or nnphases for every fluid mk");
+  if (s.visco_kind == kViscoNnStress)
+    throw CaseError(c.file, param_line(p, "NNViscousForm"), "parameter", "value",
+                    "ViscoImplicit = 1 is implemented for the laminar viscous form only, but NNViscousForm is stress "
+                    "(the stress-divergence operator is not symmetric and has no implicit solver yet)",
+                    "NNViscousForm laminar, or ViscoImplicit 0 (parameter ViscoImplicit at line " + std::to_string(line) + ")");
+}
+
 }  // namespace
 
 SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOverrides& o) {
@@ -337,10 +355,12 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
   if (k.rhopgradient == 2 || k.rhopgradient == 3) hydrostatic_densities(s, k.rhopgradient);
   setup_rheology(c, s);
   setup_fibres(c, s);
+  check_implicit(c, s);
   // The largest physical viscosity the run can see; DtIni and the automatic DtMin must not exceed
-  // the viscous limit it sets (DualSPHysics' h/c0 assumes the acoustic limit dominates).
+  // the viscous limit it sets (DualSPHysics' h/c0 assumes the acoustic limit dominates). An
+  // implicit viscous term has no such limit.
   const ViscositySource vs = largest_viscosity(c, s);
-  if (vs.nu > 0) {
+  if (vs.nu > 0 && !p.visco_implicit) {
     const double dt_visc = p.visc_dt_coef * s.h * s.h / vs.nu;
     if (!(p.dt_ini > 0)) s.dt_ini = std::min(s.dt_ini, dt_visc);
     if (!(p.dt_min > 0)) s.dt_min = std::min(s.dt_min, p.coef_dt_min * dt_visc);
@@ -395,6 +415,13 @@ std::string describe(const SimSetup& s) {
     << " DtIni=" << s.dt_ini << " DtMin=" << s.dt_min << "\n"
     << "  domain [" << s.domain.min[0] << ", " << s.domain.min[1] << ", " << s.domain.min[2] << "] - ["
     << s.domain.max[0] << ", " << s.domain.max[1] << ", " << s.domain.max[2] << "]";
+  if (s.params.visco_implicit) {
+    const Parameters& p = s.params;
+    o << "\n  implicit viscosity: CG, " << p.visco_implicit_precond;
+    if (p.visco_implicit_precond == "chebyshev") o << " degree " << p.visco_implicit_precond_degree;
+    o << ", tolerance " << p.visco_implicit_tol << ", at most " << p.visco_implicit_max_iter << " iterations, "
+      << (p.visco_implicit_picard ? "Picard updates " + std::to_string(p.visco_implicit_picard) : std::string("viscosity lagged"));
+  }
   if (s.has_fibres()) {
     o << "\n  fibre orientation: " << s.orient_particles << " fluid particles in " << s.fibres.size() << " mk(s), closure ";
     for (std::size_t k = 0; k < s.fibres.size(); ++k)

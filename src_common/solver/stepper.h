@@ -6,14 +6,21 @@
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
 //   template <class F> double max_over(unsigned n, const F& f);      max(0, f(0) .. f(n-1))
 //   std::uint64_t sum_of(const std::uint32_t* x, unsigned n);        sum of x[0..n) (runs with fibres)
+//   template <class F> double sum_over(unsigned n, const F& f);      f(0) + .. + f(n-1) in double (implicit viscosity)
+//   KrylovArrays<Real> krylov();                                     the solver's vectors (implicit viscosity)
+// With ViscoImplicit the interaction leaves out the viscous term and every velocity update is
+// followed by a backward-Euler viscous solve over its span (solver/implicit_solver.h).
 // Runs with fibres also integrate the orientation tensor with the same scheme; a run without
 // them executes none of that code (one `if (orient_)` outside the loops).
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "physics/dispatch.h"
 #include "physics/time_step.h"
 #include "solver/engine.h"
+#include "solver/implicit_solver.h"
 #include "solver/motion.h"
 #include "solver/sph_params_from_setup.h"
 #include "solver/step_bodies.h"
@@ -24,7 +31,8 @@ template <class Real, class Backend> class Stepper {
  public:
   Stepper(const SimSetup& s, Backend& b)
       : s_(s), b_(b), motion_(s.motions), p_(sph_params_from_setup<Real>(s)), max_nu_(max_kinematic_viscosity(s)),
-        dt_pre_(s.dt_ini), orient_(s.has_fibres()) {}
+        dt_pre_(s.dt_ini), orient_(s.has_fibres()), implicit_(s.params.visco_implicit != 0),
+        imp_(implicit_settings(s.params)) {}
 
   bool symplectic() const { return s_.params.step_algorithm == 2; }
   StepInfo step(double t) { return symplectic() ? step_symplectic(t) : step_verlet(t); }
@@ -50,8 +58,17 @@ template <class Real, class Backend> class Stepper {
         b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, nb});
         max_nu_ = b_.max_over(a.n, FiniteValue<Real>{a.nu}) * std::max(1.0, s_.params.visco_bound_factor);
       }
-      if (orient_) b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value, true>{a, nb});
-      else b_.for_each(a.n, InteractionBody<Real, K, V, decltype(dtag)::value, false>{a, nb});
+      auto interact = [&](auto vi) {
+        constexpr int VI = decltype(vi)::value;
+        if (orient_) b_.for_each(a.n, InteractionBody<Real, K, VI, decltype(dtag)::value, true>{a, nb});
+        else b_.for_each(a.n, InteractionBody<Real, K, VI, decltype(dtag)::value, false>{a, nb});
+      };
+      if constexpr (kImplicitForm<V>) {
+        if (implicit_) interact(IntTag<kViscoNone>{});
+        else interact(vtag);
+      } else {
+        interact(vtag);
+      }
       if (s_.params.shifting != 0)
         b_.for_each(a.n, ShiftSumsBody<Real, K>{a, nb, s_.params.shifting});
     });
@@ -79,7 +96,9 @@ template <class Real, class Backend> class Stepper {
     if (s_.params.dt_fixed > 0) {
       si = {s_.params.dt_fixed, kDtFixed};
     } else {
-      const DtChoice d = choose_dt(s_.h, s_.cfl, s_.c0, max_ace, max_viscdt, max_nu_, s_.params.visc_dt_coef);
+      // The implicit viscous term has no stability limit: only the acoustic and force limits stay.
+      const DtChoice d = choose_dt(s_.h, s_.cfl, s_.c0, max_ace, max_viscdt, implicit_ ? 0.0 : max_nu_,
+                                   s_.params.visc_dt_coef);
       si = {d.dt, d.limit};
       if (!(si.dt >= s_.dt_min)) {  // also catches NaN
         si.dt = s_.dt_min;
@@ -117,14 +136,20 @@ template <class Real, class Backend> class Stepper {
     const bool euler = ++verlet_count_ >= s_.params.verlet_steps;
     if (euler) verlet_count_ = 0;
     const StateArrays<Real> a = b_.arrays();
-    b_.for_each(a.n, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
+    if (implicit_) {
+      b_.for_each(a.n, ImplicitVerletKick<Real>{a, b_.krylov(), si.dt, euler});
+      if (!solve_viscous(euler ? si.dt : 2 * si.dt, t)) return end_implicit_step(si);
+      b_.for_each(a.n, ImplicitVerletFinish<Real>{a, b_.krylov(), si.dt, euler, p_.eos.rho0});
+    } else {
+      b_.for_each(a.n, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
+    }
     if (orient_) {
       b_.for_each(a.n, OrientVerletBody<Real>{a, si.dt, euler, p_.orient});
       count_orient_corrections();
     }
     shift(si.dt);
     check();
-    return si;
+    return end_implicit_step(si);
   }
 
   StepInfo step_symplectic(double t) {
@@ -137,7 +162,13 @@ template <class Real, class Backend> class Stepper {
     StepInfo si{dt_pre_, last_limit_};
     if (s_.params.dt_fixed > 0) si = {s_.params.dt_fixed, kDtFixed};
     move_boundaries(t, si.dt);
-    b_.for_each(a.n, SymplecticPredictBody<Real>{a, si.dt, p_.eos.rho0});
+    if (implicit_) {
+      b_.for_each(a.n, ImplicitSymplecticKick<Real>{a, b_.krylov(), 0.5 * si.dt});
+      if (!solve_viscous(0.5 * si.dt, t)) return end_implicit_step(si);
+      b_.for_each(a.n, ImplicitSymplecticPredictFinish<Real>{a, si.dt, p_.eos.rho0});
+    } else {
+      b_.for_each(a.n, SymplecticPredictBody<Real>{a, si.dt, p_.eos.rho0});
+    }
     if (orient_) {
       b_.for_each(a.n, OrientSymplecticBody<Real>{a, 0.5 * si.dt, p_.orient});
       count_orient_corrections();
@@ -146,7 +177,13 @@ template <class Real, class Backend> class Stepper {
     b_.sort_cells();
     rates(ma, mv);
     a = b_.arrays();
-    b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
+    if (implicit_) {
+      b_.for_each(a.n, ImplicitSymplecticKick<Real>{a, b_.krylov(), si.dt});
+      if (!solve_viscous(si.dt, t)) return end_implicit_step(si);
+      b_.for_each(a.n, ImplicitSymplecticCorrectFinish<Real>{a, si.dt, p_.eos.rho0});
+    } else {
+      b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
+    }
     if (orient_) {
       b_.for_each(a.n, OrientSymplecticBody<Real>{a, si.dt, p_.orient});
       count_orient_corrections();
@@ -156,6 +193,75 @@ template <class Real, class Backend> class Stepper {
     const StepInfo next = pick_dt(ma, mv);
     dt_pre_ = next.dt;
     last_limit_ = next.limit;
+    return end_implicit_step(si);
+  }
+
+  // --- implicit viscosity ---
+  template <int V> static constexpr bool kImplicitForm = V == kViscoLaminar || V == kViscoNnLaminar;
+
+  static ImplicitSettings implicit_settings(const Parameters& p) {
+    ImplicitSettings x;
+    x.tol = p.visco_implicit_tol;
+    x.max_iter = p.visco_implicit_max_iter;
+    x.picard = p.visco_implicit_picard;
+    x.chebyshev = p.visco_implicit_precond == "chebyshev";
+    x.degree = p.visco_implicit_precond_degree;
+    return x;
+  }
+
+  // (I - theta A) v = v* on the velocities after a kick; Picard updates re-evaluate the viscosity
+  // from the iterate and solve again until a solve starts converged. False: a solve failed.
+  bool solve_viscous(double theta, double t) {
+    bool ok = true;
+    dispatch_physics<Real>(s_.params.kernel, s_.visco_kind, kDdtNone, [&](auto ktag, auto vtag, auto) {
+      using K = typename decltype(ktag)::type;
+      constexpr int V = decltype(vtag)::value;
+      if constexpr (kImplicitForm<V>) {
+        const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
+        for (int k = 0;; ++k) {
+          const ImplicitSolveResult r = imp_.template solve<K, V>(b_, nb, theta);
+          ok = record_solve(r, theta, t);
+          if (!ok || V != kViscoNnLaminar || k >= imp_.settings().picard || (k > 0 && r.iterations == 0)) break;
+          const StateArrays<Real> a = b_.arrays();
+          b_.for_each(a.n, ViscosityBody<Real, K, false>{a, nb});
+          ++c_.implicit.picard_updates;
+        }
+      }
+    });
+    return ok;
+  }
+
+  bool record_solve(const ImplicitSolveResult& r, double theta, double t) {
+    ImplicitStats& x = c_.implicit;
+    ++x.solves;
+    x.iterations += r.iterations;
+    x.applications += r.applications;
+    x.max_iter_solve = std::max<std::uint64_t>(x.max_iter_solve, r.iterations);
+    x.max_residual = std::max(x.max_residual, r.residual);
+    x.last_residual = r.residual;
+    step_iterations_ += r.iterations;
+    if (r.converged) return true;
+    char b[512];
+    const ImplicitSettings& cfg = imp_.settings();
+    if (!std::isfinite(r.residual))
+      std::snprintf(b, sizeof b, "the implicit viscous solve at t=%.6g s (theta=%.3g s) has a residual that is not "
+                    "finite after %u iterations: a velocity, density or viscosity is NaN or infinite", t, theta, r.iterations);
+    else
+      std::snprintf(b, sizeof b, "the implicit viscous solve at t=%.6g s (theta=%.3g s) did not converge: %u iterations "
+                    "(ViscoImplicitMaxIter) left the relative residual at %.3g > ViscoImplicitTolerance %.3g; raise "
+                    "ViscoImplicitMaxIter, try ViscoImplicitPrecond chebyshev, or shorten the step (DtFixed, cflnumber)",
+                    t, theta, r.iterations, r.residual, cfg.tol);
+    x.failure = b;
+    return false;
+  }
+
+  StepInfo end_implicit_step(StepInfo si) {
+    if (!implicit_) return si;
+    ImplicitStats& x = c_.implicit;
+    ++x.steps;
+    x.max_iter_step = std::max(x.max_iter_step, step_iterations_);
+    step_iterations_ = 0;
+    si.solve_failed = !x.failure.empty();
     return si;
   }
 
@@ -168,6 +274,9 @@ template <class Real, class Backend> class Stepper {
   int last_limit_ = kDtCourant;
   int verlet_count_ = 0;
   bool orient_;  // the case has fibres: integrate the orientation tensor
+  bool implicit_;  // ViscoImplicit: backward-Euler viscous term
+  ImplicitSolver<Real, Backend> imp_;
+  std::uint64_t step_iterations_ = 0;
   EngineCounters c_;
 };
 
