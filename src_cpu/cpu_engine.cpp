@@ -65,6 +65,7 @@ template <class Real> class CpuEngine final : public Engine {
     fibres_ = s.has_fibres();
     implicit_ = s.params.visco_implicit != 0;
     chebyshev_ = implicit_ && s.params.visco_implicit_precond == "chebyshev";
+    if (implicit_) kv_av_.assign(n, Vec3<Real>{0, 0, 0});
     if (fibres_) {  // runs with fibres only
       orient_.resize(n);
       for (std::size_t i = 0; i < n; ++i) orient_[i] = scast<Real>(s.orient[i]);
@@ -105,7 +106,7 @@ template <class Real> class CpuEngine final : public Engine {
     b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(vgrad_) + bytes(orient_fix_);
     b += bytes(cell_begin_) + bytes(cell_end_);
     b += bytes(kv_rhs_) + bytes(kv_r_) + bytes(kv_p_) + bytes(kv_q_) + bytes(kv_dinv_) + bytes(kv_z_) + bytes(kv_cd_) +
-         bytes(kv_cr_);
+         bytes(kv_cr_) + bytes(kv_av_);
     return b / n;
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
@@ -123,7 +124,8 @@ template <class Real> class CpuEngine final : public Engine {
             ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_)};
   }
   KrylovArrays<Real> krylov() {
-    return {ptr(kv_rhs_), ptr(kv_r_), ptr(kv_p_), ptr(kv_q_), ptr(kv_dinv_), ptr(kv_z_), ptr(kv_cd_), ptr(kv_cr_)};
+    return {ptr(kv_rhs_), ptr(kv_r_),  ptr(kv_p_),  ptr(kv_q_), ptr(kv_dinv_),
+            ptr(kv_z_),   ptr(kv_cd_), ptr(kv_cr_), ptr(kv_av_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -203,6 +205,7 @@ template <class Real> class CpuEngine final : public Engine {
     gather(orient_, perm_, tmp_orient_);  // empty (skipped) without fibres
     gather(orientm1_, perm_, tmp_orient_);
     gather(orientpre_, perm_, tmp_orient_);
+    gather(kv_av_, perm_, tmp_vel_);  // implicit viscosity only (else empty)
     resize_rates(nkeep);
     if (prof_.on()) prof_.add("sort_cells", wall_now() - t0);
   }
@@ -247,7 +250,7 @@ template <class Real> class CpuEngine final : public Engine {
   bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false, implicit_ = false, chebyshev_ = false;
   std::uint64_t excluded_[4] = {};
   std::vector<Vec3d> pos_, pospre_, tmp_pos_;
-  std::vector<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_;
+  std::vector<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_, kv_av_;
   std::vector<Real> kv_dinv_;
   std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
   std::vector<Mat3<Real>> vgrad_;

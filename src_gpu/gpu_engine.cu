@@ -115,7 +115,10 @@ template <class Real> class GpuEngine final : public Engine {
     fibres_ = s.has_fibres();
     implicit_ = s.params.visco_implicit != 0;
     chebyshev_ = implicit_ && s.params.visco_implicit_precond == "chebyshev";
-    if (implicit_) dsum_d_.resize(1);
+    if (implicit_) {
+      dsum_d_.resize(1);
+      kv_av_.upload(std::vector<Vec3<Real>>(n, Vec3<Real>{0, 0, 0}));
+    }
     if (fibres_) {  // runs with fibres only
       std::vector<Sym3<Real>> a(n);
       for (std::size_t i = 0; i < n; ++i) a[i] = scast<Real>(s.orient[i]);
@@ -156,7 +159,7 @@ template <class Real> class GpuEngine final : public Engine {
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
                divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
                vgrad_.bytes() + orient_fix_.bytes() + kv_rhs_.bytes() + kv_r_.bytes() + kv_p_.bytes() + kv_q_.bytes() +
-               kv_dinv_.bytes() + kv_z_.bytes() + kv_cd_.bytes() + kv_cr_.bytes();
+               kv_dinv_.bytes() + kv_z_.bytes() + kv_cd_.bytes() + kv_cr_.bytes() + kv_av_.bytes();
     return b / double(std::max(1u, n_));
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
@@ -183,8 +186,8 @@ template <class Real> class GpuEngine final : public Engine {
             orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data()};
   }
   KrylovArrays<Real> krylov() {
-    return {kv_rhs_.data(), kv_r_.data(), kv_p_.data(), kv_q_.data(), kv_dinv_.data(), kv_z_.data(), kv_cd_.data(),
-            kv_cr_.data()};
+    return {kv_rhs_.data(), kv_r_.data(),  kv_p_.data(),  kv_q_.data(), kv_dinv_.data(),
+            kv_z_.data(),   kv_cd_.data(), kv_cr_.data(), kv_av_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -291,6 +294,7 @@ template <class Real> class GpuEngine final : public Engine {
     gather(orient_, perm, nkeep);  // empty (skipped) without fibres
     gather(orientm1_, perm, nkeep);
     gather(orientpre_, perm, nkeep);
+    gather(kv_av_, perm, nkeep);  // implicit viscosity only (else empty)
     n_ = nkeep;
     resize_rates(nkeep);
     for (auto& p : pending_) p = 0;
@@ -388,7 +392,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<Mat3<Real>> vgrad_;
   DeviceBuffer<unsigned> key_, perm_, cell_begin_;  // sorted cell keys, sort permutation, cell starts
   DeviceBuffer<unsigned long long> counts_d_;
-  DeviceBuffer<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_;  // implicit viscosity only
+  DeviceBuffer<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_, kv_av_;  // implicit viscosity only
   DeviceBuffer<Real> kv_dinv_;
   DeviceBuffer<double> dsum_d_;
 };

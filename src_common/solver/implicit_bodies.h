@@ -21,6 +21,7 @@ template <class Real> struct KrylovArrays {
   Vec3<Real>* z;    // Chebyshev only (else null): preconditioned residual
   Vec3<Real>* cd;   //   inner update direction
   Vec3<Real>* cr;   //   inner residual
+  Vec3<Real>* av;   // viscous acceleration of the last solve: the next initial guess (kept across sorts)
 };
 
 // --- integration split around the solve ---
@@ -120,6 +121,25 @@ template <class Real> struct ImplicitSymplecticCorrectFinish {
 };
 
 // --- the Krylov loop's bodies ---
+
+// Initial guess v = v* + theta a_v with a_v the viscous acceleration of the previous solve (the
+// viscous term varies slowly from one update to the next), and a_v of this solve once done.
+template <class Real> struct ImplicitGuessBody {
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  Real theta;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] == kKindFluid) a.vel[i] = kv.rhs[i] + theta * kv.av[i];
+  }
+};
+template <class Real> struct ImplicitSaveAccBody {
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  Real inv_theta;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    kv.av[i] = a.kind[i] == kKindFluid ? inv_theta * (a.vel[i] - kv.rhs[i]) : Vec3<Real>{0, 0, 0};
+  }
+};
 
 template <class Real, class Kernel, int Visco> struct ImplicitDiagBody {  // dinv = 1 / M_aa
   StateArrays<Real> a;

@@ -4,6 +4,9 @@
 //   template <class F> double sum_over(unsigned n, const F& f);    sum of f(0) .. f(n-1), in double
 // Every vector update and reduction runs on the engine (device memory on the GPU); the host only
 // sees the scalars of the recurrence.
+// Initial guess v* + theta a_v, a_v the viscous acceleration of the previous solve: 3.5 instead of
+// 12.6 iterations per solve on the Bingham dam break (m = 100 s, dp 0.01), 14 instead of 18 on
+// Bingham Poiseuille.
 // Convergence: |r| <= tol |v*| on the recursive residual, x_0 = v*, |v*| over every particle (wall
 // velocities included). Since M >= I, |v - v_exact| <= |r|: tol bounds the velocity error relative to
 // the velocities themselves (a residual relative to |r_0| = theta |A v*| would not: measured 7e-3
@@ -44,6 +47,7 @@ template <class Real, class Backend> class ImplicitSolver {
     const unsigned n = a.n;
     const Real th = Real(theta);
     ImplicitSolveResult res;
+    b.for_each(n, ImplicitGuessBody<Real>{a, kv, th});
     b.for_each(n, ImplicitDiagBody<Real, K, V>{a, nb, kv, th});
     b.for_each(n, ImplicitResidualBody<Real, K, V>{a, nb, kv, th});
     res.applications = 1;
@@ -77,6 +81,7 @@ template <class Real, class Backend> class ImplicitSolver {
     const double rt = b.sum_over(n, DotTerm<Real>{kv.r, kv.r});
     res.residual = scale2 > 0 ? std::sqrt(rt / scale2) : std::sqrt(rt);
     if (!std::isfinite(res.residual)) res.converged = false;
+    b.for_each(n, ImplicitSaveAccBody<Real>{a, kv, Real(1.0 / theta)});
     return res;
   }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "run_case.h"
 
@@ -18,10 +19,8 @@ double poiseuille_series(double z, double t, double F, double nu, double L) {
   }
   return u;
 }
-}  // namespace
 
-TEST(Validation, PoiseuilleMatchesSeriesSolution) {
-  const test::CaseRun r = test::run_case("poiseuille2d_Def.xml", {}, "poiseuille");
+void expect_series(const test::CaseRun& r, const char* label) {
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   const double F = 1e-4, nu = 1e-6, L = 1e-3, umax = F * L * L / (8 * nu);
   ASSERT_GE(r.snaps.size(), 5u);
@@ -39,8 +38,26 @@ TEST(Validation, PoiseuilleMatchesSeriesSolution) {
       ++n;
     }
     const double rms = std::sqrt(sum2 / n) / umax;
-    std::printf("poiseuille t=%.4f s: rms error %.3f %% of peak, max %.3f %%\n", s.time, 100 * rms, 100 * worst / umax);
+    std::printf("%s t=%.4f s: rms error %.3f %% of peak, max %.3f %%\n", label, s.time, 100 * rms, 100 * worst / umax);
     EXPECT_LT(rms, 0.01) << "at t=" << s.time;
     EXPECT_LT(vz, 0.01 * umax) << "cross-flow velocity at t=" << s.time;
   }
+}
+
+}  // namespace
+
+TEST(Validation, PoiseuilleMatchesSeriesSolution) {
+  expect_series(test::run_case("poiseuille2d_Def.xml", {}, "poiseuille"), "poiseuille");
+}
+
+// The Newtonian laminar term solved implicitly (mu = rho nu in the same operator): the Courant
+// step, 90x the explicit viscous one (218 steps instead of 2e4), stays within 0.5 % of the series.
+TEST(Validation, PoiseuilleImplicitMatchesSeriesSolution) {
+  const std::string file = test::edited_case("poiseuille2d_Def.xml", R"(<parameter key="XPeriodicIncZ" value="0" />)",
+                                             R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="ViscoImplicit" value="1" />)",
+                                             "poiseuille_implicit");
+  const test::CaseRun r = test::run_case(file, {}, "poiseuille_implicit");
+  std::remove(file.c_str());
+  EXPECT_LT(r.outcome.steps, 300u);
+  expect_series(r, "poiseuille implicit");
 }
