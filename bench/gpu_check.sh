@@ -2,7 +2,8 @@
 # On the device machine: CPU/GPU parity for every case in xml_cases/, then GPU timings of the
 # 3-D dam break at about 0.2, 1, 4 and 16 M particles. Needs the binaries in .devbin/ (built
 # here with bench/prepare_device.sh). Prints a short table (CSV copies in $OUT; run logs in
-# /tmp/fsph_work). PARITY_CASES="" or PROFILE_DP="" skip those parts.
+# /tmp/fsph_work). PARITY_CASES="" or PROFILE_DP="" or IMPLICIT_DPS="" skip those parts. The cases
+# with ViscoImplicit 1 (bingham_*_implicit) are the parity check of the implicit viscous solver.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 BIN=.devbin
@@ -26,6 +27,45 @@ for c in ${PARITY_CASES-xml_cases/*_Def.xml}; do
   python3 bench/parity.py "$name" "$W/$name/cpu_single" "$W/$name/cpu_double" "$W/$name/gpu_single" \
     "$W/$name/gpu_double" | tee -a "$OUT/parity.csv" || status=1
 done
+# Implicit viscosity (issue 7): the cases with ViscoImplicit on ran above; the CG iterations per step
+# must agree between the engines too (same operator, same recurrence, sums in double on both).
+echo "== implicit viscosity solver (cases with ViscoImplicit 1)"
+for c in ${PARITY_CASES-xml_cases/*_Def.xml}; do
+  grep -q 'key="ViscoImplicit" value="1"' "$c" || continue
+  name=$(basename "$c" _Def.xml)
+  python3 - "$name" "$W/$name" <<'PY' | tee -a "$OUT/implicit_parity.txt"
+import json, os, sys
+name, d = sys.argv[1], sys.argv[2]
+for run in ("cpu_single", "gpu_single", "cpu_double", "gpu_double"):
+    j = json.load(open(os.path.join(d, run, "run.json")))
+    x = j["implicit_viscosity"]
+    print(f"{name} {run}: {j['steps']} steps, CG iterations per step mean {x['iterations_per_step']['mean']:.2f} "
+          f"max {x['iterations_per_step']['max']}, residual reached max {x['residual_reached']['max']:.2e}, "
+          f"{j['step_seconds']:.2f} s, status {j['status']}")
+PY
+done
+# GPU time per step of the implicit Bingham dam break (2-D, m = 100 s) at growing resolution.
+if [ -n "${IMPLICIT_DPS-0.0025 0.00125 0.000625}" ]; then
+  echo "== implicit timings: bingham_dambreak2d_implicit, ${TIME_STEPS:-200} steps"
+  echo "dp,particles,precision,ns_per_particle_step,cg_iterations_per_step,step_seconds" | tee "$OUT/implicit_timings.csv"
+  for dp in ${IMPLICIT_DPS-0.0025 0.00125 0.000625}; do
+    d="$W/implicit_$dp"
+    rm -rf "$d"
+    if $BIN/fibersph xml_cases/bingham_dambreak2d_implicit_Def.xml "$d" -gpu --precision single --dp $dp \
+         --max-steps "${TIME_STEPS:-200}" --tout 1e9 --quiet > "$W/implicit_$dp.log" 2>&1; then
+      python3 - "$d/run.json" "$dp" <<'PY' | tee -a "$OUT/implicit_timings.csv"
+import json, sys
+j = json.load(open(sys.argv[1]))
+x = j["implicit_viscosity"]
+print(f"{sys.argv[2]},{j['particles']['total']},single,{j['ns_per_particle_step']:.3f},"
+      f"{x['iterations_per_step']['mean']:.2f},{j['step_seconds']:.2f}")
+PY
+    else
+      echo "$dp,failed"; tail -3 "$W/implicit_$dp.log"; status=1
+    fi
+    rm -rf "$d"
+  done
+fi
 # The two formulations of the issue's targets, made from the case by switching its parameters.
 form_case() {  # form_case FORM -> path of the case file for that formulation
   local f="$W/dambreak3d_$1_Def.xml" alg kern

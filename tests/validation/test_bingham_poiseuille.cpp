@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "run_case.h"
 
@@ -22,7 +24,7 @@ double bingham(double y) {
 // Steady regularised profile: shear stress G|y| = mu gdot + tau_y (1 - exp(-m gdot)), integrated from the wall.
 struct Regularised {
   std::vector<double> y, u;
-  Regularised() {
+  explicit Regularised(double m) {
     const int n = 20000;
     y.resize(n + 1);
     u.assign(n + 1, 0.0);
@@ -31,8 +33,8 @@ struct Regularised {
       const double tau = kG * 0.5 * (y[i] + y[i + 1]);
       double g = std::max(tau - kTauY, 0.0) / kMu + 1e-30;
       for (int it = 0; it < 200; ++it) {  // Newton on a monotone function
-        const double e = std::exp(-kM * g);
-        double g2 = g - (kMu * g + kTauY * (1 - e) - tau) / (kMu + kTauY * kM * e);
+        const double e = std::exp(-m * g);
+        double g2 = g - (kMu * g + kTauY * (1 - e) - tau) / (kMu + kTauY * m * e);
         if (g2 <= 0) g2 = 0.5 * g;
         if (std::abs(g2 - g) <= 1e-15 * g) break;
         g = g2;
@@ -46,6 +48,30 @@ struct Regularised {
     return u[k] + (a - k) * (u[k + 1] - u[k]);
   }
 };
+
+// Layer-averaged u over the fluid, keyed by layer index z / dp.
+std::map<long, double> layer_profile(const Snapshot& s, double dp) {
+  const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
+  std::map<long, std::pair<double, int>> sum;
+  for (std::size_t i = 0; i < s.np; ++i) {
+    if (kind->get(i) != 2) continue;
+    auto& l = sum[std::lround(pos->get(i, 2) / dp)];
+    l.first += vel->get(i, 0);
+    ++l.second;
+  }
+  std::map<long, double> out;
+  for (const auto& [k, l] : sum) out[k] = l.first / l.second;
+  return out;
+}
+
+// Plug velocity: the mean of the centre layers (|y| < y0 / 2).
+double plug_velocity(const std::map<long, double>& prof, double dp) {
+  double uc = 0;
+  int nc = 0;
+  for (const auto& [k, u] : prof)
+    if (std::abs(k * dp - kH) < 0.5 * kTauY / kG) uc += u, ++nc;
+  return uc / nc;
+}
 }  // namespace
 
 // Disabled: SPH gives a plug velocity 24 % low (see the Bingham issue note): near a DBC wall the
@@ -57,7 +83,7 @@ TEST(Validation, DISABLED_BinghamPoiseuilleMatchesAnalyticPlug) {
   const Snapshot& s = r.snaps.back();
   const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
   const double up = bingham(0), y0 = kTauY / kG;
-  const Regularised reg;
+  const Regularised reg(kM);
   // Layer-averaged profile u(y), y from the channel centre.
   std::map<long, std::pair<double, int>> layers;
   double e2 = 0, e2reg = 0;
@@ -115,4 +141,45 @@ TEST(Validation, DISABLED_BinghamPoiseuilleMatchesAnalyticPlug) {
   EXPECT_NEAR(uc, up, 0.02 * up);
   EXPECT_NEAR(y0_sph, y0, 0.02 * y0);
   EXPECT_LT(rms, 0.02);
+}
+
+// Implicit viscosity at m = 100 s (xml_cases/bingham_poiseuille2d_implicit_Def.xml) against the
+// explicit run of the same case, recorded in tests/data/bingham_poiseuille2d_m100_explicit.csv
+// (2.37e6 steps, 44 minutes; bench/implicit_poiseuille.sh reruns it): plug velocity and RMS profile
+// within 0.5 % of the explicit plug velocity at t = 0.06 s, in at least 50x fewer steps. The
+// analytic comparison is printed only (the SPH plug is ~30 % slow for a reason of the DBC wall: the
+// disabled test above).
+TEST(Validation, BinghamPoiseuilleImplicitMatchesExplicit) {
+  const test::CaseRun r = test::run_case("bingham_poiseuille2d_implicit_Def.xml", {}, "bingham_poiseuille_implicit");
+  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
+  const Snapshot& s = r.snaps.back();
+  const double dp = r.setup.dp;
+  ASSERT_NEAR(s.time, 0.06, 2e-4);
+  const std::map<long, double> prof = layer_profile(s, dp);
+  std::ifstream in(std::string(FIBERSPH_SOURCE_DIR) + "/tests/data/bingham_poiseuille2d_m100_explicit.csv");
+  std::map<long, double> ref;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 'y') continue;
+    std::istringstream l(line);
+    double y = 0, u = 0;
+    char comma = 0;
+    l >> y >> comma >> u;
+    ref[std::lround((y + kH) / dp)] = u;
+  }
+  ASSERT_EQ(ref.size(), prof.size());
+  const double up = plug_velocity(prof, dp), up_ref = plug_velocity(ref, dp), up_an = bingham(0);
+  double e2 = 0;
+  for (const auto& [k, u] : prof) e2 += std::pow(u - ref.at(k), 2);
+  const double rms = std::sqrt(e2 / prof.size()) / up_ref;
+  const Regularised reg(100);
+  double e2an = 0;
+  for (const auto& [k, u] : prof) e2an += std::pow(u - reg.at(k * dp - kH), 2);
+  std::printf("bingham poiseuille implicit, m=100 s: %llu steps (explicit 2366131), plug %.4f mm/s, explicit %.4f "
+              "(%+.3f %%), RMS profile difference %.3f %% of the explicit plug; against Bingham: plug %.4f mm/s (%+.1f %%), "
+              "RMS %.1f %% against the regularised 1-D solution\n",
+              (unsigned long long)r.outcome.steps, 1e3 * up, 1e3 * up_ref, 100 * (up / up_ref - 1), 100 * rms, 1e3 * up_an,
+              100 * (up / up_an - 1), 100 * std::sqrt(e2an / prof.size()) / up_an);
+  EXPECT_NEAR(up, up_ref, 0.005 * up_ref);
+  EXPECT_LT(rms, 0.005);
+  EXPECT_LT(r.outcome.steps * 50, 2366131u);
 }

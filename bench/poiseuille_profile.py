@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Layer profile of a Bingham Poiseuille run (xml_cases/bingham_poiseuille2d_Def.xml geometry:
+plates at z = 0 and 2H = 1 cm, flow along x) from its last snapshot, against the analytic Bingham
+solution (PHYSICS.md section 4), and against another run when given.
+
+    poiseuille_profile.py RUN [REFERENCE_RUN] [--time T] [--tau-y 25 --mu 1 --g 10]
+Prints: plug velocity (centre layers |y| < y0/2), its error against the analytic one, and with a
+reference run the plug velocity difference and the RMS of the layer-profile difference, both in
+percent of the reference plug velocity.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
+from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
+
+H = 0.005
+
+
+def profile(run, time=None):
+    snaps = [read_snapshot(f) for f in list_snapshots(run)]
+    s = snaps[-1] if time is None else min(snaps, key=lambda x: abs(x.time - time))
+    kind, pos, vel = s.fields["kind"], s.fields["pos"], s.fields["vel"]
+    dp = float(s.attributes["dp"])
+    f = kind == 2
+    layer = np.rint(pos[f, 2] / dp).astype(int)
+    ks = np.unique(layer)
+    u = np.array([vel[f, 0][layer == k].mean() for k in ks])
+    return s.time, ks * dp - H, u
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("run")
+    ap.add_argument("ref", nargs="?")
+    ap.add_argument("--time", type=float, help="snapshot nearest this time (default: the last)")
+    ap.add_argument("--tau-y", type=float, default=25.0)
+    ap.add_argument("--mu", type=float, default=1.0)
+    ap.add_argument("--g", type=float, default=10.0)
+    a = ap.parse_args()
+    G = 1000 * a.g
+    y0 = a.tau_y / G
+    up = G * (H - y0) ** 2 / (2 * a.mu)
+    t, y, u = profile(a.run, a.time)
+    plug = np.abs(y) < 0.5 * y0
+    uc = u[plug].mean()
+    print(f"run {a.run}: t={t:.4f} s, plug velocity {uc * 1e3:.4f} mm/s, analytic {up * 1e3:.4f} mm/s "
+          f"({100 * (uc / up - 1):+.2f} %)")
+    if a.ref:
+        tr, yr, ur = profile(a.ref, a.time)
+        if len(yr) != len(y) or np.max(np.abs(yr - y)) > 1e-9:
+            sys.exit("runs have different layers")
+        ucr = ur[plug].mean()
+        rms = np.sqrt(np.mean((u - ur) ** 2)) / ucr
+        print(f"reference {a.ref}: t={tr:.4f} s, plug velocity {ucr * 1e3:.4f} mm/s; run - reference: plug "
+              f"{100 * (uc / ucr - 1):+.3f} %, RMS profile difference {100 * rms:.3f} % of the reference plug velocity")
+        print(f"CSV,{uc:.6e},{ucr:.6e},{100 * (uc / ucr - 1):.4f},{100 * rms:.4f},{100 * (uc / up - 1):.3f},{100 * (ucr / up - 1):.3f}")
+
+
+if __name__ == "__main__":
+    main()
