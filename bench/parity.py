@@ -9,8 +9,12 @@ Each single-precision run is off from the double answer by about E_sd, their rou
 (the GPU contracts multiply-adds), so two single runs may differ by up to 2 E_sd (triangle
 inequality): GPU single must agree with CPU single within 2 E_sd, and be as accurate as CPU
 single (GPU single against CPU double within 2 E_sd); GPU double must agree with CPU double
-within 1e-4 E_sd (four orders below what single precision changes). One CSV row per check.
+within 1e-4 E_sd (four orders below what single precision changes). With implicit viscosity
+the double floor is the CG tolerance tol (run.json): a solve stops once its relative residual is
+below tol, rounding can make one engine stop an iteration later than the other, and since
+|M^-1| <= 1 their velocities then differ by up to about tol |v|. One CSV row per check.
 """
+import json
 import os
 import sys
 
@@ -68,10 +72,15 @@ def main():
     step = snaps["cd"].step
     fmt = lambda e: ",".join(f"{x:.3e}" for x in e) + ("" if len(e) > 3 else ",-")
     print(f"{name},cpu single vs cpu double,{step},{fmt(e_sd)},yardstick,-")
+    tol_cg = 0.0
+    try:
+        tol_cg = float(json.load(open(os.path.join(cd, "run.json")))["implicit_viscosity"]["tolerance"])
+    except (OSError, KeyError, ValueError):
+        pass
     for label, e, factor in (("gpu single vs cpu single", e_s, 2.0), ("gpu single vs cpu double", e_sa, 2.0),
                              ("gpu double vs cpu double", e_d, 1e-4)):
         # A floor of a few ulps keeps a bit-identical yardstick from failing exact agreement.
-        tol = [max(factor * y, 4 * (6e-8 if factor > 1e-3 else 1.1e-16)) for y in e_sd]
+        tol = [max(factor * y, 4 * (6e-8 if factor > 1e-3 else 1.1e-16), 0 if factor > 1e-3 else tol_cg) for y in e_sd]
         passed = all(x <= t for x, t in zip(e, tol))
         ok &= passed
         print(f"{name},{label},{step},{fmt(e)},{'/'.join(f'{t:.1e}' for t in tol)},{'PASS' if passed else 'FAIL'}")
