@@ -44,26 +44,33 @@ for run in ("cpu_single", "gpu_single", "cpu_double", "gpu_double"):
           f"{j['step_seconds']:.2f} s, status {j['status']}")
 PY
 done
-# GPU time per step of the implicit Bingham dam break (2-D, m = 100 s) at growing resolution.
+# GPU time per step of the implicit Bingham dam break (2-D, m = 100 s) at growing resolution, with
+# each preconditioner: Chebyshev needs fewer CG iterations (fewer global sums, each a host sync)
+# but more operator applications; on the CPU Jacobi is faster (bench/results/implicit_precond.md).
 if [ -n "${IMPLICIT_DPS-0.0025 0.00125 0.000625}" ]; then
   echo "== implicit timings: bingham_dambreak2d_implicit, ${TIME_STEPS:-200} steps"
-  echo "dp,particles,precision,ns_per_particle_step,cg_iterations_per_step,step_seconds" | tee "$OUT/implicit_timings.csv"
-  for dp in ${IMPLICIT_DPS-0.0025 0.00125 0.000625}; do
-    d="$W/implicit_$dp"
-    rm -rf "$d"
-    if $BIN/fibersph xml_cases/bingham_dambreak2d_implicit_Def.xml "$d" -gpu --precision single --dp $dp \
-         --max-steps "${TIME_STEPS:-200}" --tout 1e9 --quiet > "$W/implicit_$dp.log" 2>&1; then
-      python3 - "$d/run.json" "$dp" <<'PY' | tee -a "$OUT/implicit_timings.csv"
+  echo "dp,particles,precision,precond,ns_per_particle_step,cg_iterations_per_step,applications_per_step,step_seconds" | tee "$OUT/implicit_timings.csv"
+  for pc in jacobi:1 chebyshev:2 chebyshev:4; do
+    f="$W/dambreak_implicit_${pc%%:*}${pc##*:}_Def.xml"
+    sed "s#<parameter key=\"ViscoImplicitPicard\"#<parameter key=\"ViscoImplicitPrecond\" value=\"${pc%%:*}\" /><parameter key=\"ViscoImplicitPrecondDegree\" value=\"${pc##*:}\" /><parameter key=\"ViscoImplicitPicard\"#" \
+      xml_cases/bingham_dambreak2d_implicit_Def.xml > "$f"
+    for dp in ${IMPLICIT_DPS-0.0025 0.00125 0.000625}; do
+      d="$W/implicit_$dp"
+      rm -rf "$d"
+      if $BIN/fibersph "$f" "$d" -gpu --precision single --dp $dp --max-steps "${TIME_STEPS:-200}" --tout 1e9 --quiet \
+           > "$W/implicit_$dp.log" 2>&1; then
+        python3 - "$d/run.json" "$dp" "$pc" <<'PY' | tee -a "$OUT/implicit_timings.csv"
 import json, sys
 j = json.load(open(sys.argv[1]))
 x = j["implicit_viscosity"]
-print(f"{sys.argv[2]},{j['particles']['total']},single,{j['ns_per_particle_step']:.3f},"
-      f"{x['iterations_per_step']['mean']:.2f},{j['step_seconds']:.2f}")
+print(f"{sys.argv[2]},{j['particles']['total']},single,{sys.argv[3]},{j['ns_per_particle_step']:.3f},"
+      f"{x['iterations_per_step']['mean']:.2f},{x['operator_applications'] / j['steps']:.2f},{j['step_seconds']:.2f}")
 PY
-    else
-      echo "$dp,failed"; tail -3 "$W/implicit_$dp.log"; status=1
-    fi
-    rm -rf "$d"
+      else
+        echo "$dp,$pc,failed"; tail -3 "$W/implicit_$dp.log"; status=1
+      fi
+      rm -rf "$d"
+    done
   done
 fi
 # The two formulations of the issue's targets, made from the case by switching its parameters.

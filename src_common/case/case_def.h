@@ -89,7 +89,7 @@ struct Parameters {
   int visco_implicit_max_iter = 1000;       // ViscoImplicitMaxIter: a solve that needs more stops the run
   int visco_implicit_picard = 0;            // ViscoImplicitPicard: viscosity updates from the iterate (0: lagged)
   std::string visco_implicit_precond = "jacobi";  // ViscoImplicitPrecond: jacobi | chebyshev
-  int visco_implicit_precond_degree = 4;    // ViscoImplicitPrecondDegree: operator applications of chebyshev
+  int visco_implicit_precond_degree = 2;    // ViscoImplicitPrecondDegree: operator applications of chebyshev
   // Every <parameter> as written (key -> value, line), for extensions and for run.json.
   std::map<std::string, std::pair<std::string, int>> raw;
 };

@@ -10,7 +10,7 @@ struct ImplicitSettings {
   int max_iter = 1000;
   int picard = 0;     // viscosity updates from the iterate after the first solve (0: lagged)
   bool chebyshev = false;
-  int degree = 4;     // Chebyshev: operator applications per CG iteration (1 = Jacobi)
+  int degree = 2;     // Chebyshev: operator applications per CG iteration (1 = Jacobi)
 };
 
 struct ImplicitStats {
