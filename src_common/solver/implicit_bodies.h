@@ -192,6 +192,14 @@ template <class Real> struct DotTerm {  // x . y
   const Vec3<Real>* y;
   FIBERSPH_INL double operator()(unsigned i) const { return ddot(x[i], y[i]); }
 };
+template <class Real> struct VelocityScaleTerm {  // |v*|^2: v* on fluid particles, the velocity on walls
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  FIBERSPH_INL double operator()(unsigned i) const {
+    const Vec3<Real> v = a.kind[i] == kKindFluid ? kv.rhs[i] : a.vel[i];
+    return ddot(v, v);
+  }
+};
 template <class Real> struct JacobiDotTerm {  // r . D^-1 r
   const Vec3<Real>* r;
   const Real* dinv;

@@ -7,8 +7,8 @@
 // Initial guess v* + theta a_v, a_v the viscous acceleration of the previous solve: 3.5 instead of
 // 12.6 iterations per solve on the Bingham dam break (m = 100 s, dp 0.01), 14 instead of 18 on
 // Bingham Poiseuille.
-// Convergence: |r| <= tol |v*| on the recursive residual, x_0 = v*, |v*| over every particle (wall
-// velocities included). Since M >= I, |v - v_exact| <= |r|: tol bounds the velocity error relative to
+// Convergence: |r| <= tol |v*| on the recursive residual, |v*| over every particle (wall velocities
+// included). Since M >= I, |v - v_exact| <= |r|: tol bounds the velocity error relative to
 // the velocities themselves (a residual relative to |r_0| = theta |A v*| would not: measured 7e-3
 // velocity error at 7e-7 relative residual, contrast 1e6, tests/unit/test_implicit_viscosity.cpp).
 // Preconditioners: Jacobi (D^-1, D = diag M), or Chebyshev: `degree` steps of the Chebyshev
@@ -31,7 +31,7 @@ struct ImplicitSolveResult {
 
 // Interval of D^-1 M the Chebyshev polynomial is fitted on: [kChebHi / kChebRatio, kChebHi]. The
 // spectrum lies in (0, 2); the low end is left to CG. Ratios 5-30 differ by under 15 % in operator
-// applications, 100 and more cost up to 4x (bench/results/implicit_precond.md).
+// applications, 100 and more cost up to 4.5x (bench/results/implicit_precond.md).
 constexpr double kChebHi = 2.0, kChebRatio = 10.0;
 
 template <class Real, class Backend> class ImplicitSolver {
@@ -51,7 +51,7 @@ template <class Real, class Backend> class ImplicitSolver {
     b.for_each(n, ImplicitDiagBody<Real, K, V>{a, nb, kv, th});
     b.for_each(n, ImplicitResidualBody<Real, K, V>{a, nb, kv, th});
     res.applications = 1;
-    const double scale2 = b.sum_over(n, DotTerm<Real>{a.vel, a.vel});
+    const double scale2 = b.sum_over(n, VelocityScaleTerm<Real>{a, kv});
     double rr = b.sum_over(n, DotTerm<Real>{kv.r, kv.r});
     const double tol2 = s_.tol * s_.tol * scale2;
     res.converged = rr <= tol2;
