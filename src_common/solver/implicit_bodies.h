@@ -10,13 +10,13 @@
 
 namespace fsph {
 
-// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Wall entries stay zero in
-// every vector but rhs, which is zero there too.
+// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Their wall entries are zero:
+// the walls' velocities enter as Dirichlet values, from a.vel, in the residual only.
 template <class Real> struct KrylovArrays {
   Vec3<Real>* rhs;  // v*
   Vec3<Real>* r;    // residual v* - M v
   Vec3<Real>* p;    // search direction
-  Vec3<Real>* q;    // M p (and the Chebyshev inner products)
+  Vec3<Real>* q;    // M p (and M cd inside the Chebyshev preconditioner)
   Real* dinv;       // 1 / M_aa (0 on walls)
   Vec3<Real>* z;    // Chebyshev only (else null): preconditioned residual
   Vec3<Real>* cd;   //   inner update direction
