@@ -4,6 +4,7 @@
 #include "neighbours/cell_grid.h"
 #include "physics/dispatch.h"
 #include "physics/eos.h"
+#include "physics/implicit_viscosity.h"
 #include "physics/integrators.h"
 #include "physics/interaction.h"
 #include "physics/kernels.h"
@@ -16,6 +17,7 @@
 #include "physics/viscous_operator.h"
 #include "physics/sph_params.h"
 #include "physics/time_step.h"
+#include "solver/implicit_bodies.h"
 #include "solver/step_bodies.h"
 
 namespace fsph {
