@@ -10,13 +10,13 @@
 
 namespace fsph {
 
-// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Wall entries stay zero in
-// every vector but rhs, which is zero there too.
+// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Their wall entries are zero:
+// the walls' velocities enter as Dirichlet values, from a.vel, in the residual only.
 template <class Real> struct KrylovArrays {
   Vec3<Real>* rhs;  // v*
   Vec3<Real>* r;    // residual v* - M v
   Vec3<Real>* p;    // search direction
-  Vec3<Real>* q;    // M p (and the Chebyshev inner products)
+  Vec3<Real>* q;    // M p (and M cd inside the Chebyshev preconditioner)
   Real* dinv;       // 1 / M_aa (0 on walls)
   Vec3<Real>* z;    // Chebyshev only (else null): preconditioned residual
   Vec3<Real>* cd;   //   inner update direction
@@ -191,6 +191,14 @@ template <class Real> struct DotTerm {  // x . y
   const Vec3<Real>* x;
   const Vec3<Real>* y;
   FIBERSPH_INL double operator()(unsigned i) const { return ddot(x[i], y[i]); }
+};
+template <class Real> struct VelocityScaleTerm {  // |v*|^2: v* on fluid particles, the velocity on walls
+  StateArrays<Real> a;
+  KrylovArrays<Real> kv;
+  FIBERSPH_INL double operator()(unsigned i) const {
+    const Vec3<Real> v = a.kind[i] == kKindFluid ? kv.rhs[i] : a.vel[i];
+    return ddot(v, v);
+  }
 };
 template <class Real> struct JacobiDotTerm {  // r . D^-1 r
   const Vec3<Real>* r;
