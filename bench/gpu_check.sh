@@ -2,7 +2,7 @@
 # On the device machine: CPU/GPU parity for every case in xml_cases/, then GPU timings of the
 # 3-D dam break at about 0.2, 1, 4 and 16 M particles. Needs the binaries in .devbin/ (built
 # here with bench/prepare_device.sh). Prints a short table (CSV copies in $OUT; run logs in
-# /tmp/fsph_work). PARITY_CASES="", PROFILE_DP="", IMPLICIT_DPS="" or LBOX_DP="" skip those parts. The cases
+# /tmp/fsph_work). PARITY_CASES="", PROFILE_DP="", IMPLICIT_DPS="", LBOX_DP="" or FORMS="" skip those parts. The cases
 # with ViscoImplicit 1 (bingham_*_implicit) are the parity check of the implicit viscous solver.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -115,7 +115,7 @@ form_case() {  # form_case FORM -> path of the case file for that formulation
 }
 echo "== timings: 3-D dam break, ${TIME_STEPS:-200} steps"
 echo "form,dp,particles,precision,ns_per_particle_step,bytes_per_particle,step_seconds" | tee "$OUT/timings.csv"
-for form in ${FORMS:-verlet_cubic symplectic_wendland}; do
+for form in ${FORMS-verlet_cubic symplectic_wendland}; do
   c=$(form_case $form)
   for dp in ${TIME_DPS:-0.0075 0.0045 0.0028 0.00175}; do
     for p in single ${TIME_DOUBLE:+double}; do

@@ -49,6 +49,16 @@ def main():
     uc = u[plug].mean()
     print(f"run {a.run}: t={t:.4f} s, plug velocity {uc * 1e3:.4f} mm/s, analytic {up * 1e3:.4f} mm/s "
           f"({100 * (uc / up - 1):+.2f} %)")
+    # As the validation test measures it: the yield surface where du/d|y| = 0 of a parabola fitted to
+    # the sheared layers (1.3 y0 < |y| < H - 1.5 dp), and the layer RMS against the Bingham profile.
+    dp = y[1] - y[0]
+    ab = np.abs(y)
+    fit = (ab > 1.3 * y0) & (ab < H - 1.5 * dp)
+    c = np.polyfit(ab[fit], u[fit], 2)
+    y0s = -c[1] / (2 * c[0])
+    ub = np.where(ab < y0, up, G * (H * H - ab * ab) / (2 * a.mu) - a.tau_y * (H - ab) / a.mu)
+    rms_an = np.sqrt(np.mean((u - ub) ** 2)) / up
+    print(f"STUDY,{dp:.6g},{t:.4f},{100 * (uc / up - 1):.2f},{100 * (y0s / y0 - 1):.2f},{100 * rms_an:.2f},{fit.sum()}")
     if a.ref:
         tr, yr, ur = profile(a.ref, a.time)
         if len(yr) != len(y) or np.max(np.abs(yr - y)) > 1e-9:

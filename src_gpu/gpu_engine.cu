@@ -21,11 +21,12 @@
 namespace fsph {
 namespace {
 
-// Threads per block of the loop-body kernels: FIBERSPH_GPU_BLOCK (a benchmark knob), default 256.
+// Threads per block of the loop-body kernels: FIBERSPH_GPU_BLOCK (a benchmark knob), default 128
+// (H100, 1-4 M particles: 7 % faster than 256, 30 % faster than 512; bench/results/gpu_block_size_h100.csv).
 unsigned block_setting() {
   const char* v = std::getenv("FIBERSPH_GPU_BLOCK");
   const int b = v ? std::atoi(v) : 0;
-  return b == 64 || b == 128 || b == 256 || b == 512 || b == 1024 ? unsigned(b) : 256u;
+  return b == 64 || b == 128 || b == 256 || b == 512 || b == 1024 ? unsigned(b) : 128u;
 }
 const unsigned kBlock = block_setting();
 inline unsigned blocks_for(unsigned n) { return (n + kBlock - 1) / kBlock; }

@@ -12,8 +12,8 @@
 using namespace fsph;
 
 namespace {
-// Case constants (xml_cases/bingham_poiseuille2d_Def.xml).
-constexpr double kG = 1000 * 10.0, kH = 0.005, kMu = 1.0, kTauY = 25.0, kM = 20.0;
+// Case constants (xml_cases/bingham_poiseuille2d_*_Def.xml).
+constexpr double kG = 1000 * 10.0, kH = 0.005, kMu = 1.0, kTauY = 25.0, kM = 100.0;  // m of the cases the tests run
 
 double bingham(double y) {
   const double y0 = kTauY / kG, a = std::abs(y);
@@ -74,11 +74,12 @@ double plug_velocity(const std::map<long, double>& prof, double dp) {
 }
 }  // namespace
 
-// Disabled: SPH gives a plug velocity 24 % low (see the Bingham issue note): near a DBC wall the
-// velocity gradient of the first fluid layer sees zero wall velocities inside the wall and
-// underestimates the shear rate by about a quarter, which overestimates the viscosity there.
-TEST(Validation, DISABLED_BinghamPoiseuilleMatchesAnalyticPlug) {
-  const test::CaseRun r = test::run_case("bingham_poiseuille2d_Def.xml", {}, "bingham_poiseuille");
+// xml_cases/bingham_poiseuille2d_fine_Def.xml: implicit viscosity, m = 100 s, dp = H/40, the
+// corrected velocity gradient and the harmonic pair viscosity (bench/results/bingham_poiseuille_study.md:
+// with the arithmetic mean the plug is 24-45 % slow, and coarser resolutions smear the yield
+// surface: half-width -34 % at H/10, -4 % at H/20). About 7 minutes on one core.
+TEST(Validation, BinghamPoiseuilleMatchesAnalyticPlug) {
+  const test::CaseRun r = test::run_case("bingham_poiseuille2d_fine_Def.xml", {}, "bingham_poiseuille");
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   const Snapshot& s = r.snaps.back();
   const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
@@ -147,10 +148,15 @@ TEST(Validation, DISABLED_BinghamPoiseuilleMatchesAnalyticPlug) {
 // explicit run of the same case, recorded in tests/data/bingham_poiseuille2d_m100_explicit.csv
 // (2.37e6 steps, 44 minutes; bench/implicit_poiseuille.sh reruns it): plug velocity and RMS profile
 // within 0.5 % of the explicit plug velocity at t = 0.06 s, in at least 50x fewer steps. The
-// analytic comparison is printed only (the SPH plug is ~30 % slow for a reason of the DBC wall: the
+// analytic comparison is printed only (with the arithmetic mean the SPH plug is ~30 % slow: the
 // disabled test above).
 TEST(Validation, BinghamPoiseuilleImplicitMatchesExplicit) {
-  const test::CaseRun r = test::run_case("bingham_poiseuille2d_implicit_Def.xml", {}, "bingham_poiseuille_implicit");
+  // The recorded explicit run used the arithmetic pair viscosity (the default then): so does this one.
+  const std::string arithmetic =
+      test::edited_case("bingham_poiseuille2d_implicit_Def.xml", R"(<parameter key="DtFixed" value="0" />)",
+                        R"(<parameter key="DtFixed" value="0" /><parameter key="NNViscosityMean" value="arithmetic" />)",
+                        "bingham_poiseuille_implicit");
+  const test::CaseRun r = test::run_case(arithmetic, {}, "bingham_poiseuille_implicit");
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   const Snapshot& s = r.snaps.back();
   const double dp = r.setup.dp;
@@ -171,7 +177,7 @@ TEST(Validation, BinghamPoiseuilleImplicitMatchesExplicit) {
   double e2 = 0;
   for (const auto& [k, u] : prof) e2 += std::pow(u - ref.at(k), 2);
   const double rms = std::sqrt(e2 / prof.size()) / up_ref;
-  const Regularised reg(100);
+  const Regularised reg(kM);
   double e2an = 0;
   for (const auto& [k, u] : prof) e2an += std::pow(u - reg.at(k * dp - kH), 2);
   std::printf("bingham poiseuille implicit, m=100 s: %llu steps (explicit 2366131), plug %.4f mm/s, explicit %.4f "
