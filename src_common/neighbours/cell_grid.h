@@ -29,6 +29,7 @@ struct CellGrid {
     return unsigned(cx) + unsigned(n[0]) * (unsigned(cy) + unsigned(n[1]) * unsigned(cz));
   }
   FIBERSPH_INL unsigned cell_of(const Vec3d& p) const { return index(coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)); }
+  FIBERSPH_INL int span(int a) const { return n[a] == 1 ? 0 : reach; }  // cells scanned each side
   FIBERSPH_INL double cell_size(int a) const { return inv_size[a] > 0 ? 1.0 / inv_size[a] : 0.0; }
   // p relative to the origin of its cell (clamped to the grid like coord()), and the cell.
   FIBERSPH_INL CellPos cell_pos(const Vec3d& p) const {
@@ -44,11 +45,7 @@ template <class F>
 FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                      const Vec3d* pos, const Vec3d& pi, F&& f) {
   const int c0[3] = {g.coord(pi.x, 0), g.coord(pi.y, 1), g.coord(pi.z, 2)};
-  int lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = g.n[a] == 1 ? 0 : -g.reach;
-    hi[a] = g.n[a] == 1 ? 0 : g.reach;
-  }
+  const int hi[3] = {g.span(0), g.span(1), g.span(2)}, lo[3] = {-hi[0], -hi[1], -hi[2]};
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     int cz = c0[2] + dz;
     double sz = 0;
@@ -135,11 +132,7 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
     }
     flush(base);
   };
-  int lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = g.n[a] == 1 ? 0 : -g.reach;
-    hi[a] = g.n[a] == 1 ? 0 : g.reach;
-  }
+  const int hi[3] = {g.span(0), g.span(1), g.span(2)}, lo[3] = {-hi[0], -hi[1], -hi[2]};
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     int cz = c0[2] + dz;
     if (cz < 0 || cz >= g.n[2]) {

@@ -47,14 +47,18 @@ FIBERSPH_INL Real symplectic_correct_rho(Real rhopre, Real rho_half, Real arho, 
   return Real(double(rhopre) * (2.0 - eps) / (2.0 + eps));
 }
 
-// Corrector for fluid: dpos is relative to the predicted position x^ = x + dt/2 v, so
-// x^ + dpos = x + dt (v + v+)/2 without keeping x.
+// Corrector displacement from the predicted position x^ = x + dt/2 v to x+ = x + dt (v + v+)/2,
+// so that x need not be kept.
+template <class Real> FIBERSPH_INL Vec3d symplectic_correct_dpos(Vec3<Real> v_new, double dt) {
+  return {0.5 * dt * double(v_new.x), 0.5 * dt * double(v_new.y), 0.5 * dt * double(v_new.z)};
+}
+
+// Corrector for fluid: dpos is relative to the predicted position.
 template <class Real>
 FIBERSPH_INL FluidUpdate<Real> symplectic_correct(Vec3<Real> velpre, Real rhopre, Real rho_half, Vec3<Real> ace,
                                                   Real arho, double dt) {
   const Vec3<Real> v = velpre + Real(dt) * ace;
-  const Vec3d dpos{0.5 * dt * double(v.x), 0.5 * dt * double(v.y), 0.5 * dt * double(v.z)};
-  return {dpos, v, symplectic_correct_rho(rhopre, rho_half, arho, dt)};
+  return {symplectic_correct_dpos(v, dt), v, symplectic_correct_rho(rhopre, rho_half, arho, dt)};
 }
 
 }  // namespace fsph

@@ -85,41 +85,6 @@ template <class Real> struct ImplicitSymplecticKick {
   }
 };
 
-// Predictor after the solve: positions and densities as SymplecticPredictBody (they do not depend on v).
-template <class Real> struct ImplicitSymplecticPredictFinish {
-  StateArrays<Real> a;
-  double dt;
-  Real rho0;
-  FIBERSPH_INL void operator()(unsigned i) const {
-    if (a.kind[i] == kKindFluid) {
-      const FluidUpdate<Real> u = symplectic_predict(a.velpre[i], a.rhopre[i], a.ace[i], a.arho[i], dt);
-      a.pos[i] = a.pos[i] + u.dpos;  // the start position: nothing moved since the kick
-      a.rho[i] = u.rho;
-    } else {
-      const Real r = a.rhopre[i] + Real(0.5 * dt) * a.arho[i];
-      a.rho[i] = r < rho0 ? rho0 : r;
-    }
-  }
-};
-
-// Corrector after the solve: x+ = x^ + dt v+ / 2 = x_start + dt (v_start + v+)/2 with the solved
-// v+ (x^ = x_start + dt v_start / 2, the predicted position), densities.
-template <class Real> struct ImplicitSymplecticCorrectFinish {
-  StateArrays<Real> a;
-  double dt;
-  Real rho0;
-  FIBERSPH_INL void operator()(unsigned i) const {
-    if (a.kind[i] == kKindFluid) {
-      const Vec3<Real> v = a.vel[i];
-      a.pos[i] = a.pos[i] + Vec3d{0.5 * dt * double(v.x), 0.5 * dt * double(v.y), 0.5 * dt * double(v.z)};
-      a.rho[i] = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
-    } else {
-      const Real r = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
-      a.rho[i] = r < rho0 ? rho0 : r;
-    }
-  }
-};
-
 // --- the Krylov loop's bodies ---
 
 // Initial guess v = v* + theta a_v with a_v the viscous acceleration of the previous solve (the

@@ -170,15 +170,18 @@ template <class Real> struct SaveStartBody {  // symplectic: remember the state 
   }
 };
 
+// solved: the velocity is already the implicit viscous solve's (ViscoImplicit); positions and
+// densities do not depend on it in the predictor, and follow it in the corrector.
 template <class Real> struct SymplecticPredictBody {
   StateArrays<Real> a;
   double dt;
   Real rho0;
+  bool solved = false;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
       const FluidUpdate<Real> u = symplectic_predict(a.velpre[i], a.rhopre[i], a.ace[i], a.arho[i], dt);
       a.pos[i] = a.pos[i] + u.dpos;
-      a.vel[i] = u.vel;
+      if (!solved) a.vel[i] = u.vel;
       a.rho[i] = u.rho;
     } else {
       const Real r = a.rhopre[i] + Real(0.5 * dt) * a.arho[i];
@@ -191,11 +194,16 @@ template <class Real> struct SymplecticCorrectBody {
   StateArrays<Real> a;
   double dt;
   Real rho0;
+  bool solved = false;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
       const FluidUpdate<Real> u = symplectic_correct(a.velpre[i], a.rhopre[i], a.rho[i], a.ace[i], a.arho[i], dt);
-      a.pos[i] = a.pos[i] + u.dpos;
-      a.vel[i] = u.vel;
+      if (solved) {
+        a.pos[i] = a.pos[i] + symplectic_correct_dpos(a.vel[i], dt);
+      } else {
+        a.pos[i] = a.pos[i] + u.dpos;
+        a.vel[i] = u.vel;
+      }
       a.rho[i] = u.rho;
     } else {
       const Real r = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);

@@ -174,7 +174,7 @@ template <class Real, class Backend> class Stepper {
     if (implicit_) {
       b_.for_each(a.n, ImplicitSymplecticKick<Real>{a, b_.krylov(), 0.5 * si.dt});
       if (!solve_viscous(0.5 * si.dt, t)) return end_implicit_step(si);
-      b_.for_each(a.n, ImplicitSymplecticPredictFinish<Real>{a, si.dt, p_.eos.rho0});
+      b_.for_each(a.n, SymplecticPredictBody<Real>{a, si.dt, p_.eos.rho0, true});
     } else {
       b_.for_each(a.n, SymplecticPredictBody<Real>{a, si.dt, p_.eos.rho0});
     }
@@ -189,7 +189,7 @@ template <class Real, class Backend> class Stepper {
     if (implicit_) {
       b_.for_each(a.n, ImplicitSymplecticKick<Real>{a, b_.krylov(), si.dt});
       if (!solve_viscous(si.dt, t)) return end_implicit_step(si);
-      b_.for_each(a.n, ImplicitSymplecticCorrectFinish<Real>{a, si.dt, p_.eos.rho0});
+      b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0, true});
     } else {
       b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
     }
