@@ -208,35 +208,11 @@ template <class Real> class GpuEngine final : public Engine {
     pending_valid_ = false;
   }
   template <class F> double max_over(unsigned n, const F& f) {
-    if (n == 0) return 0;
-    const double t0 = prof_start();
-    const thrust::counting_iterator<unsigned> first(0);
-    std::size_t bytes = 0;
-    FSPH_CUDA(cub::DeviceReduce::TransformReduce(nullptr, bytes, first, max_d_.data(), n, cuda::maximum<Real>{}, f,
-                                                 Real(0)));
-    cub_tmp_.resize(bytes);
-    FSPH_CUDA(cub::DeviceReduce::TransformReduce(cub_tmp_.data(), bytes, first, max_d_.data(), n, cuda::maximum<Real>{},
-                                                 f, Real(0)));
-    Real m = 0;
-    FSPH_CUDA(cudaMemcpy(&m, max_d_.data(), sizeof(Real), cudaMemcpyDeviceToHost));
-    prof_stop("reduce: max", t0);
-    return double(m);
+    return double(transform_reduce(n, f, cuda::maximum<Real>{}, Real(0), max_d_.data(), "reduce: max"));
   }
   // Sum in double on the device (the Krylov dot products, whatever Real is); one scalar comes back.
   template <class F> double sum_over(unsigned n, const F& f) {
-    if (n == 0) return 0;
-    const double t0 = prof_start();
-    const thrust::counting_iterator<unsigned> first(0);
-    std::size_t bytes = 0;
-    FSPH_CUDA(cub::DeviceReduce::TransformReduce(nullptr, bytes, first, dsum_d_.data(), n, cuda::std::plus<double>{}, f,
-                                                 0.0));
-    cub_tmp_.resize(bytes);
-    FSPH_CUDA(cub::DeviceReduce::TransformReduce(cub_tmp_.data(), bytes, first, dsum_d_.data(), n,
-                                                 cuda::std::plus<double>{}, f, 0.0));
-    double t = 0;
-    FSPH_CUDA(cudaMemcpy(&t, dsum_d_.data(), sizeof t, cudaMemcpyDeviceToHost));
-    prof_stop("reduce: sum", t0);
-    return t;
+    return transform_reduce(n, f, cuda::std::plus<double>{}, 0.0, dsum_d_.data(), "reduce: sum");
   }
   std::uint64_t sum_of(const std::uint32_t* x, unsigned n) {
     if (n == 0) return 0;
@@ -318,6 +294,21 @@ template <class Real> class GpuEngine final : public Engine {
     if (!prof_.on()) return;
     FSPH_CUDA(cudaDeviceSynchronize());
     prof_.add(what, wall_now() - t0);
+  }
+  // op over f(0) .. f(n-1) from init, with CUB into out (one T on the device), copied back.
+  template <class T, class Op, class F>
+  T transform_reduce(unsigned n, const F& f, Op op, T init, T* out, const char* what) {
+    if (n == 0) return init;
+    const double t0 = prof_start();
+    const thrust::counting_iterator<unsigned> first(0);
+    std::size_t bytes = 0;
+    FSPH_CUDA(cub::DeviceReduce::TransformReduce(nullptr, bytes, first, out, n, op, f, init));
+    cub_tmp_.resize(bytes);
+    FSPH_CUDA(cub::DeviceReduce::TransformReduce(cub_tmp_.data(), bytes, first, out, n, op, f, init));
+    T r = init;
+    FSPH_CUDA(cudaMemcpy(&r, out, sizeof r, cudaMemcpyDeviceToHost));
+    prof_stop(what, t0);
+    return r;
   }
   static std::size_t align_up(std::size_t b) { return (b + 255) / 256 * 256; }
   // Scratch for n particles: at least `bytes`, and room for the largest gathered array.

@@ -62,9 +62,7 @@ template <class Real> struct ImplicitVerletFinish {
       a.rhom1[i] = a.rho[i];
       a.rho[i] = u.rho;
     } else {
-      const Real r = verlet_bound_rho(a.rho[i], a.rhom1[i], a.arho[i], dt, euler, rho0);
-      a.rhom1[i] = a.rho[i];
-      a.rho[i] = r;
+      verlet_boundary(a, i, dt, euler, rho0);
     }
   }
 };

@@ -141,6 +141,14 @@ template <class Real> struct MotionBody {
   }
 };
 
+// Verlet for a boundary particle (the same with and without implicit viscosity): density only.
+template <class Real>
+FIBERSPH_INL void verlet_boundary(const StateArrays<Real>& a, unsigned i, double dt, bool euler, Real rho0) {
+  const Real r = verlet_bound_rho(a.rho[i], a.rhom1[i], a.arho[i], dt, euler, rho0);
+  a.rhom1[i] = a.rho[i];
+  a.rho[i] = r;
+}
+
 template <class Real> struct VerletBody {
   StateArrays<Real> a;
   double dt;
@@ -155,9 +163,7 @@ template <class Real> struct VerletBody {
       a.rhom1[i] = a.rho[i];
       a.rho[i] = u.rho;
     } else {
-      const Real r = verlet_bound_rho(a.rho[i], a.rhom1[i], a.arho[i], dt, euler, rho0);
-      a.rhom1[i] = a.rho[i];
-      a.rho[i] = r;
+      verlet_boundary(a, i, dt, euler, rho0);
     }
   }
 };
