@@ -82,6 +82,7 @@ template <class Real> class CpuEngine final : public Engine {
   std::size_t fluid_particles() const override { return nfluid_ - pending_excluded(); }
   StepInfo step(double t) override { return stepper_.step(t); }
   double max_fluid_speed() override { return stepper_.max_fluid_speed(); }
+  double fluid_kinetic_energy() override { return stepper_.fluid_kinetic_energy(); }
   EngineCounters counters() const override {
     EngineCounters c = stepper_.dt_counters();
     c.excluded_domain = excluded_[kOutOfDomain];
@@ -131,7 +132,8 @@ template <class Real> class CpuEngine final : public Engine {
   const unsigned* cell_end() const { return cell_end_.data(); }
   template <class F> void for_each(unsigned n, const F& body) {
     const double t0 = prof_.on() ? wall_now() : 0;
-#pragma omp parallel for schedule(static)
+    // Dynamic chunks: cell order groups walls and fluid, whose per-particle work differs widely.
+#pragma omp parallel for schedule(dynamic, 256)
     for (long i = 0; i < long(n); ++i) body(unsigned(i));
     if (prof_.on()) prof_.add(body_name(typeid(F)), wall_now() - t0);
   }

@@ -148,6 +148,7 @@ template <class Real> class GpuEngine final : public Engine {
   std::size_t fluid_particles() const override { return nfluid_ - pending_excluded(); }
   StepInfo step(double t) override { return stepper_.step(t); }
   double max_fluid_speed() override { return stepper_.max_fluid_speed(); }
+  double fluid_kinetic_energy() override { return stepper_.fluid_kinetic_energy(); }
   EngineCounters counters() const override {
     refresh_pending();
     EngineCounters c = stepper_.dt_counters();

@@ -16,7 +16,7 @@ gtest_discover_tests(fsph_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
 file(GLOB VALID_SRC CONFIGURE_DEPENDS validation/*.cpp)
 if(VALID_SRC)
   add_executable(fsph_validation_tests ${VALID_SRC})
-  target_link_libraries(fsph_validation_tests PRIVATE fsph_cpu GTest::gtest_main)
+  target_link_libraries(fsph_validation_tests PRIVATE fsph_cpu fsph_measure GTest::gtest_main)
   target_compile_definitions(fsph_validation_tests PRIVATE
     FIBERSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FIBERSPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")

@@ -21,10 +21,14 @@ else()
   target_sources(fibersph-vtk PRIVATE vtk_writer_none.cpp)
 endif()
 
-# fibersph-measure: flow front and orientation bands from snapshots (tests/unit/test_measure.cpp).
-add_executable(fibersph-measure fibersph_measure_main.cpp fibersph_measure_front.cpp
-               fibersph_measure_orient.cpp fibersph_measure_io.cpp)
-target_link_libraries(fibersph-measure PRIVATE fsph_common)
+# fibersph-measure: flow front, spread and orientation bands from snapshots (tests/unit/test_measure.cpp).
+# The measurements are a library too: validation tests measure their runs with the same code.
+add_library(fsph_measure STATIC fibersph_measure_front.cpp fibersph_measure_spread.cpp
+            fibersph_measure_orient.cpp fibersph_measure_io.cpp)
+target_include_directories(fsph_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fsph_measure PUBLIC fsph_common)
+add_executable(fibersph-measure fibersph_measure_main.cpp)
+target_link_libraries(fibersph-measure PRIVATE fsph_measure)
 # The unit tests run it; fsph_unit_tests is defined later (tests/), hence the deferred call.
 function(fsph_measure_before_unit_tests)
   if(TARGET fsph_unit_tests)

@@ -1,4 +1,4 @@
-// fibersph-measure: flow front and fibre-orientation statistics from a run's snapshots.
+// fibersph-measure: flow front, spread and fibre-orientation statistics from a run's snapshots.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +22,7 @@ namespace {
 const char* const kUsage =
     "usage: fibersph-measure front OUTDIR [--axis x|y|z] [--min-neighbours K] [--dp X] [--out FILE.csv]\n"
     "       fibersph-measure orient OUTDIR [--time T] [--band W] [--xmin X] [--xmax X] [--dp X] [--out FILE.csv]\n"
+    "       fibersph-measure spread OUTDIR [--sectors N] [--cx X --cy Y] [--min-neighbours K] [--dp X] [--out FILE.csv]\n"
     "       fibersph-measure summary OUTDIR [--time T] [front and orient options, no --out]\n"
     "       fibersph-measure --help\n"
     "Reads OUTDIR/part_NNNN.fsph. CSV goes to stdout, or atomically to --out. Lengths in m, times in s.\n"
@@ -32,6 +33,14 @@ const char* const kUsage =
     "  K (--min-neighbours, default 3) other fluid particles within 1.5 dp, so that detached spray\n"
     "  does not count; nan when no particle qualifies. speed = central difference of front over t\n"
     "  (one-sided at the first and last snapshot; nan for a single snapshot).\n"
+    "\n"
+    "spread: one row per snapshot, columns t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height.\n"
+    "  For a fluid spreading on a horizontal plate (z up), e.g. a slump flow. The radius of each of\n"
+    "  N equal angular sectors (--sectors, default 8) about (cx, cy) (default: the fluid's centroid)\n"
+    "  is the horizontal distance to its outermost particle that has K fluid neighbours within\n"
+    "  1.5 dp (as for front), plus dp/2: the fluid's edge. diameter_x, diameter_y: extents of those\n"
+    "  particles along x and y plus dp (the two diameters of a slump-flow test); height: their\n"
+    "  extent along z plus dp.\n"
     "\n"
     "orient: one snapshot (nearest to --time, default the last), one row per band, columns\n"
     "  band,count,a_xx,a_yy,a_zz,a_xy,a_xz,a_yz,lambda_max_of_mean,mean_lambda_max,mean_a_xx,mean_a_yy\n"
@@ -52,7 +61,8 @@ const char* const kUsage =
 
 struct Options {
   std::string cmd, outdir, out;
-  int axis = 0, min_neighbours = 3;
+  int axis = 0, min_neighbours = 3, sectors = 8;
+  double cx = std::numeric_limits<double>::quiet_NaN(), cy = std::numeric_limits<double>::quiet_NaN();
   double dp = 0, time = std::numeric_limits<double>::quiet_NaN(), band = 0.01;
   double xmin = -std::numeric_limits<double>::infinity(), xmax = std::numeric_limits<double>::infinity();
 };
@@ -131,6 +141,20 @@ int run_front(const Options& o) {
   return 0;
 }
 
+int run_spread(const Options& o) {
+  const auto files = snapshots_of(o.outdir);
+  std::string csv = "t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height\n";
+  for (const auto& file : files) {
+    const Snapshot s = read_snapshot(file);
+    const double dp = snapshot_dp(s, file, o.dp);
+    const SpreadStats r = spread_stats(s, SpreadOptions{o.cx, o.cy, o.sectors, o.min_neighbours, 1.5 * dp, dp});
+    csv += fmt(s.time) + "," + fmt(r.radius_mean) + "," + fmt(r.radius_min) + "," + fmt(r.radius_max) + "," +
+           fmt(r.diameter_x) + "," + fmt(r.diameter_y) + "," + fmt(r.height) + "\n";
+  }
+  emit(o, csv, "spread of " + std::to_string(files.size()) + " snapshots");
+  return 0;
+}
+
 std::vector<BandStats> bands_of(const Snapshot& s, const std::string& file, const Options& o) {
   return orient_bands(s, OrientRegion{o.xmin, o.xmax, o.band, snapshot_dp(s, file, o.dp)});
 }
@@ -190,11 +214,12 @@ int run_summary(const Options& o) {
 
 // Returns an error message, empty when the options are valid.
 std::string parse(int argc, char** argv, Options* o) {
-  if (argc < 2) return "no subcommand given (front, orient or summary; see --help)";
+  if (argc < 2) return "no subcommand given (front, spread, orient or summary; see --help)";
   o->cmd = argv[1];
-  if (o->cmd != "front" && o->cmd != "orient" && o->cmd != "summary")
-    return "unknown subcommand '" + o->cmd + "' (front, orient or summary; see --help)";
-  const bool front = o->cmd != "orient", orient = o->cmd != "front";
+  if (o->cmd != "front" && o->cmd != "spread" && o->cmd != "orient" && o->cmd != "summary")
+    return "unknown subcommand '" + o->cmd + "' (front, spread, orient or summary; see --help)";
+  const bool spread = o->cmd == "spread", front = o->cmd == "front" || o->cmd == "summary",
+             orient = o->cmd == "orient" || o->cmd == "summary";
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -211,9 +236,10 @@ std::string parse(int argc, char** argv, Options* o) {
     }
     const bool applies = a == "--dp" || (a == "--out" && o->cmd != "summary") ||
                          (front && (a == "--axis" || a == "--min-neighbours")) ||
+                         (spread && (a == "--sectors" || a == "--cx" || a == "--cy" || a == "--min-neighbours")) ||
                          (orient && (a == "--time" || a == "--band" || a == "--xmin" || a == "--xmax"));
     const bool known = a == "--dp" || a == "--out" || a == "--axis" || a == "--min-neighbours" || a == "--time" ||
-                       a == "--band" || a == "--xmin" || a == "--xmax";
+                       a == "--band" || a == "--xmin" || a == "--xmax" || a == "--sectors" || a == "--cx" || a == "--cy";
     if (!known) return "unknown option '" + a + "' (see --help)";
     if (!applies) return "option " + a + " does not apply to '" + o->cmd + "'";
     if (a == "--dp") err = number(&o->dp, true);
@@ -221,6 +247,14 @@ std::string parse(int argc, char** argv, Options* o) {
     else if (a == "--time") err = number(&o->time, false);
     else if (a == "--xmin") err = number(&o->xmin, false);
     else if (a == "--xmax") err = number(&o->xmax, false);
+    else if (a == "--cx") err = number(&o->cx, false);
+    else if (a == "--cy") err = number(&o->cy, false);
+    else if (a == "--sectors") {
+      double k = 0;
+      err = number(&k, true);
+      if (err.empty() && (k != std::floor(k) || k > 360)) err = "--sectors needs a whole number 1-360";
+      o->sectors = int(k);
+    }
     else if (a == "--out") {
       ++i;
       if (!v || !*v) return "--out needs a file name";
@@ -240,6 +274,7 @@ std::string parse(int argc, char** argv, Options* o) {
   }
   if (o->outdir.empty()) return "no output folder given (see --help)";
   if (o->xmin > o->xmax) return "--xmin is larger than --xmax";
+  if (std::isnan(o->cx) != std::isnan(o->cy)) return "--cx and --cy go together";
   return "";
 }
 
@@ -257,6 +292,7 @@ int main(int argc, char** argv) {
   try {
     if (o.cmd == "front") return run_front(o);
     if (o.cmd == "orient") return run_orient(o);
+    if (o.cmd == "spread") return run_spread(o);
     return run_summary(o);
   } catch (const std::exception& e) {
     return fail(e.what());

@@ -1,9 +1,25 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Slump-flow test (3-D): an Abrams cone (base diameter 200 mm, top 100 mm, height 300 mm) of fresh
-     self-compacting concrete on a 0.8 x 0.8 m plate; the mould (mk 1, 20 mm thick, drawn as 30 stacked
-     rings) waits 0.05 s and is lifted at 0.3 m/s. Concrete: density 2300 kg/m^3, plastic viscosity
-     20 Pa s, yield stress 50 Pa (typical SCC), m = 1 s. The spread diameter after the flow stops is
-     the test's result (a yield stress of 50 Pa spreads such a mix to roughly 0.6-0.7 m). -->
+<!-- Slump-flow test (3-D, EN 12350-8): an Abrams cone (base diameter 200 mm, top 100 mm, height
+     300 mm) of fresh self-compacting concrete on a round plate of radius 0.38 m (three particle
+     layers); the mould (mk 1, 20 mm thick, drawn as 30 stacked rings) waits 0.05 s and is lifted at
+     0.3 m/s for 1.2 s (its lower edge passes the cone's initial top at 1.08 s; the slumping concrete
+     has left it well before).
+     Concrete: density 2300 kg/m^3, yield stress 50 Pa, plastic viscosity 100 Pa s (a viscous SCC).
+     Why so viscous: Roussel & Coussot's relation is the quasi-static stoppage, where the layer stops
+     as soon as its base stress falls to tau_y. At 20 Pa s the concrete spreads at about 1 m/s
+     (rho U^2 / tau_y ~ 50: inertia rules) and overshoots that state: +18 % at dp 0.015 with the fluid
+     reaching the plate's edge; at 100 Pa s the spread creeps to rest.
+     Bingham-Papanastasiou with m = 1000 s: below yield the regularised fluid creeps at a shear rate of
+     about (tau / tau_y) / m, so the flow really stops (the run ends when the kinetic energy has fallen
+     below 1e-6 of its peak, StopKineticRatio; at m = 100 s it was still creeping at 3e-6 after 6 s).
+     Implicit viscosity (ViscoImplicit) keeps the time step at the acoustic limit instead of
+     0.125 h^2 / nu_max (150 times smaller at dp 0.01).
+     coefh 0.75 (h = 1.3 dp instead of DualSPHysics' usual 1.73 dp): the final layer is only 3.7 cm
+     thick, and with the wider kernel the spread at dp 0.02 came out 34 % short instead of 12 %
+     (bench/results/slump_study.md).
+     The spread radius at rest is the test's result; Roussel & Coussot's thin-layer relation
+     tau_y = 225 rho g Omega^2 / (128 pi^2 R^5) gives R = 0.30 m (spread diameter 0.60 m) for this
+     volume, with a layer 3.6 cm thick at the centre (h0/R = 0.12: thin). -->
 <case app="FiberSPH">
     <casedef>
         <constantsdef>
@@ -16,7 +32,7 @@
             <speedsystem value="0" auto="true" />
             <coefsound value="10" />
             <speedsound value="0" auto="true" />
-            <coefh value="1.0" />
+            <coefh value="0.75" comment="h = 1.3 dp: resolves the thin final layer, see the header" />
             <cflnumber value="0.2" />
             <h value="0" auto="true" />
             <b value="0" auto="true" />
@@ -33,11 +49,10 @@
                 <mainlist>
                     <setdrawmode mode="solid" />
                     <setmkbound mk="0" />
-                    <drawbox>
-                        <boxfill>solid</boxfill>
-                        <point x="-0.4" y="-0.4" z="-0.02" />
-                        <size x="0.8" y="0.8" z="0.02" />
-                    </drawbox>
+                    <drawcylinder radius="0.38">
+                        <point x="0" y="0" z="-0.02" />
+                        <point x="0" y="0" z="0" />
+                    </drawcylinder>
                     <setmkbound mk="1" />
                     <drawcylinder radius="0.11917">
                         <point x="0" y="0" z="0.01000" />
@@ -345,7 +360,7 @@
             <objreal ref="1">
                 <begin mov="1" start="0" />
                 <wait id="1" duration="0.05" next="2" />
-                <mvrect id="2" duration="2">
+                <mvrect id="2" duration="1.2">
                     <vel x="0" y="0" z="0.3" />
                 </mvrect>
             </objreal>
@@ -354,14 +369,17 @@
     <execution>
         <parameters>
             <parameter key="StepAlgorithm" value="2" />
+            <parameter key="ViscoImplicit" value="1" comment="backward-Euler viscous term: no viscous time-step limit" />
             <parameter key="Kernel" value="2" />
             <parameter key="ViscoTreatment" value="3" />
             <parameter key="Visco" value="0" comment="unused: the phase gives the viscosity" />
             <parameter key="ViscoBoundFactor" value="1" />
             <parameter key="DensityDT" value="2" />
             <parameter key="DensityDTvalue" value="0.1" />
-            <parameter key="TimeMax" value="2.0" />
-            <parameter key="TimeOut" value="0.05" />
+            <parameter key="TimeMax" value="6.0" comment="a cap: the run ends when the flow has stopped" />
+            <parameter key="TimeOut" value="0.1" />
+            <parameter key="StopKineticRatio" value="1e-6" comment="end when the kinetic energy is below 1e-6 of its peak" />
+            <parameter key="StopKineticAfter" value="0.5" comment="not before the flow has left the mould (which clears the concrete by about 0.35 s)" />
             <parameter key="RhopOutMin" value="1600" />
             <parameter key="RhopOutMax" value="3000" />
             <simulationdomain>
@@ -373,9 +391,9 @@
             <nnphases>
                 <phase mkfluid="0">
                     <rhop value="2300" />
-                    <visco value="0.0086957" comment="20 Pa s / 2300 kg/m^3" />
+                    <visco value="0.043478" comment="100 Pa s / 2300 kg/m^3" />
                     <tau_yield value="0.021739" comment="50 Pa / 2300 kg/m^3" />
-                    <HBP_m value="1" />
+                    <HBP_m value="1000" />
                     <HBP_n value="1" />
                 </phase>
             </nnphases>

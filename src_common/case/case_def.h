@@ -73,6 +73,9 @@ struct Parameters {
   double dt_ini = 0, dt_min = 0, dt_fixed = 0;  // 0: automatic / off
   double time_max = 1, time_out = 0.01;
   double parts_out_max = 1;  // fraction of fluid particles that may be excluded
+  // StopKineticRatio / StopKineticAfter: end the run once the fluid's kinetic energy has fallen
+  // below this fraction of its peak, at t >= the given time (0: never).
+  double stop_kinetic_ratio = 0, stop_kinetic_after = 0;
   double rhop_out_min = 700, rhop_out_max = 1300;
   DomainBound posmin[3], posmax[3];
   bool periodic[3] = {false, false, false};

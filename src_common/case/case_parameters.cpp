@@ -121,7 +121,12 @@ void ParamReader::parameter(const pugi::xml_node& n) {
   else if (key == "PartsOutMax") {
     p_.parts_out_max = num();
     if (!(p_.parts_out_max >= 0 && p_.parts_out_max <= 1)) bad("a fraction 0 .. 1");
-  } else if (key == "RhopOutMin") p_.rhop_out_min = num();
+  } else if (key == "StopKineticRatio") {
+    p_.stop_kinetic_ratio = num();
+    if (!(p_.stop_kinetic_ratio >= 0 && p_.stop_kinetic_ratio < 1))
+      bad("a fraction 0 <= r < 1 of the peak kinetic energy (0: off), e.g. 1e-6");
+  } else if (key == "StopKineticAfter") p_.stop_kinetic_after = at_least(0, false);
+  else if (key == "RhopOutMin") p_.rhop_out_min = num();
   else if (key == "RhopOutMax") p_.rhop_out_max = num();
   else if (key == "Shifting")
     p_.shifting = pick(0, 3, "0 (none), 1 (ignore boundaries), 2 (ignore fixed), 3 (full)");

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "io/atomic_file.h"
 #include "particles/particle_view.h"
@@ -47,6 +49,13 @@ struct RunStats {
   std::uint64_t particle_steps = 0;  // sum over steps of active particles
   int snapshots = 0;
   double visc_min = 1e300, visc_max = -1;  // apparent viscosity of fluid particles seen in snapshots
+  // Fluid kinetic energy, J: sampled every kSpeedCheckEvery steps and at every snapshot.
+  double ke_peak = 0, ke_peak_t = 0, ke_last = 0, ke_last_t = 0;
+  std::vector<std::pair<double, double>> ke_snapshots;  // (t, E) at each snapshot
+  void sample_ke(double t, double e) {
+    ke_last = e, ke_last_t = t;
+    if (e > ke_peak) ke_peak = e, ke_peak_t = t;
+  }
 };
 
 // Range of the apparent viscosity over the fluid particles of a snapshot (non-Newtonian runs).
@@ -122,6 +131,15 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
         {"residual_reached", {{"max", x.max_residual}, {"last", x.last_residual}}},
         {"failure", x.failure}};
   }
+  {
+    nlohmann::json hist = nlohmann::json::array();
+    for (const auto& [t, ke] : st.ke_snapshots) hist.push_back({t, ke});
+    j["kinetic_energy"] = {{"peak_j", st.ke_peak}, {"peak_time_s", st.ke_peak_t}, {"last_j", st.ke_last},
+                           {"last_time_s", st.ke_last_t},
+                           {"last_to_peak", st.ke_peak > 0 ? st.ke_last / st.ke_peak : 0.0},
+                           {"stop_ratio", s.params.stop_kinetic_ratio}, {"stop_after_s", s.params.stop_kinetic_after},
+                           {"at_snapshots", hist}};
+  }
   j["excluded"] = {{"total", c.excluded()}, {"out_of_domain", c.excluded_domain},
                    {"density_out_of_range", c.excluded_rho}, {"not_finite", c.excluded_nonfinite}};
   if (!s.phases.empty()) {
@@ -178,6 +196,8 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
     std::snprintf(name, sizeof name, "/part_%04d.fsph", st.snapshots);
     Snapshot sn = e.snapshot(t, st.steps);
     track_viscosity(sn, st);
+    st.sample_ke(t, e.fluid_kinetic_energy());
+    st.ke_snapshots.emplace_back(t, st.ke_last);
     sn.attributes["case"] = s.case_name;
     sn.attributes["engine"] = e.name();
     sn.attributes["precision"] = ctx.precision;
@@ -228,6 +248,19 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
                  " m/s (weak compressibility needs |v| << c0); the last step's dt=" + std::to_string(si.dt) +
                  " s was decided by the " + dt_limit_name(si.limit) + " limit";
         ok = false;
+        break;
+      }
+      st.sample_ke(st.t, e.fluid_kinetic_energy());
+      const double r = s.params.stop_kinetic_ratio;
+      if (r > 0 && st.t >= s.params.stop_kinetic_after && st.ke_peak > 0 && st.ke_last < r * st.ke_peak) {
+        char b[320];
+        std::snprintf(b, sizeof b,
+                      "completed: the flow stopped: fluid kinetic energy %.4g J at t=%.6g s is below StopKineticRatio "
+                      "%.3g of its peak %.4g J (t=%.6g s)",
+                      st.ke_last, st.t, r, st.ke_peak, st.ke_peak_t);
+        status = b;
+        save(st.t);
+        last_saved = st.t;
         break;
       }
     }

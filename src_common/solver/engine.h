@@ -41,6 +41,7 @@ class Engine {
   virtual std::size_t fluid_particles() const = 0;
   virtual EngineCounters counters() const = 0;
   virtual double max_fluid_speed() = 0;  // m/s, over the fluid particles kept
+  virtual double fluid_kinetic_energy() = 0;  // J, over the fluid particles kept
   virtual double bytes_per_particle() const = 0;
   // Time per loop body and phase (empty unless FIBERSPH_PROFILE is set).
   virtual std::vector<ProfileEntry> profile() const = 0;

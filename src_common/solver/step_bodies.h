@@ -74,6 +74,11 @@ template <class Real> struct FluidSpeed2 {  // |v|^2 of fluid particles (non-fin
   }
 };
 
+template <class Real> struct FluidSpeed2Sum {  // |v|^2 of fluid particles, in double for sums
+  StateArrays<Real> a;
+  FIBERSPH_INL double operator()(unsigned i) const { return double(FluidSpeed2<Real>{a}(i)); }
+};
+
 template <class Real> struct FiniteValue {  // x[i], 0 where not finite
   const Real* x;
   FIBERSPH_INL Real operator()(unsigned i) const { return ffinite(x[i]) ? x[i] : Real(0); }

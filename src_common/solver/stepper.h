@@ -44,6 +44,11 @@ template <class Real, class Backend> class Stepper {
     const StateArrays<Real> a = b_.arrays();
     return std::sqrt(b_.max_over(a.n, FluidSpeed2<Real>{a}));
   }
+  // Kinetic energy of the fluid (the driver's stop-when-at-rest criterion); summed in double.
+  double fluid_kinetic_energy() {
+    const StateArrays<Real> a = b_.arrays();
+    return 0.5 * s_.massfluid * b_.sum_over(a.n, FluidSpeed2Sum<Real>{a});
+  }
 
  private:
   void rates(double& max_ace, double& max_viscdt) {

@@ -1,5 +1,6 @@
-"""End-to-end test of tools/fibersph_render_orient.py: a short fibre run, fibersph-vtk, pvpython
-renders, then the PNGs are decoded (zlib only) and checked for size and for what was drawn."""
+"""End-to-end test of tools/fibersph_render_orient.py and tools/fibersph_plot_front.py: a short fibre
+run, fibersph-vtk, pvpython renders and plots, then the PNGs are decoded (zlib only) and checked for
+size and for what was drawn."""
 import argparse
 import os
 import shutil
@@ -131,6 +132,28 @@ def main():
         p = run(render + args, expect_rc=1)
         check(words in p.stderr and "Traceback" not in p.stderr,
               f"error names '{words}': {p.stderr.strip()[-120:]}")
+
+    # tools/fibersph_plot_front.py: the curve in the first palette colour, the experiment's
+    # level as a dashed line in the second; without --mark no pixel of the second colour.
+    plot = [a.pvpython, os.path.join(a.source, "tools", "fibersph_plot_front.py")]
+    front = os.path.join(work, "front.csv")
+    with open(front, "w") as f:
+        f.write("t,front,speed\n" + "".join(f"{0.05 * i},{0.15 + 0.3 * (1 - 0.9 ** i)},0\n" for i in range(13)))
+    near = lambda px, c: all(abs(px[i] - c[i]) < 40 for i in range(3))
+    blue, red = (31, 89, 191), (217, 26, 26)
+    with_mark, no_mark = os.path.join(work, "front_mark.png"), os.path.join(work, "front.png")
+    run(plot + [front, with_mark, "--mark", "0.6", "0.32", "experiment", "--size", str(W), str(H)])
+    run(plot + [front, no_mark, "--size", str(W), str(H)])
+    w, h, rows_m, _, _, _ = stats(with_mark)
+    _, _, rows_n, _, _, _ = stats(no_mark)
+    count = lambda rows, c: sum(near(px, c) for row in rows for px in row)
+    check((w, h) == (W, H), f"front plot is {w}x{h}")
+    check(count(rows_m, blue) > 200, f"front curve drawn: {count(rows_m, blue)} pixels of its colour")
+    check(count(rows_m, red) > 100 and count(rows_n, red) == 0,
+          f"experiment level drawn only when marked: {count(rows_m, red)} and {count(rows_n, red)} pixels")
+    p = run(plot + [vtp, no_mark], expect_rc=1)
+    check("not a front CSV" in p.stderr and "Traceback" not in p.stderr,
+          f"plot of a non-CSV fails clearly: {p.stderr.strip()[-120:]}")
 
     if failures:
         sys.exit(f"{len(failures)} check(s) failed; images kept in {work}")

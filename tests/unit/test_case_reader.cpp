@@ -126,6 +126,8 @@ const char* kGood = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
             <parameter key="TimeMax" value="1.5" />
             <parameter key="TimeOut" value="0.01" />
             <parameter key="PartsOutMax" value="0.5" />
+            <parameter key="StopKineticRatio" value="1e-6" />
+            <parameter key="StopKineticAfter" value="1.2" />
             <parameter key="RhopOutMin" value="500" />
             <parameter key="RhopOutMax" value="2000" />
             <parameter key="XPeriodicIncZ" value="0.0" />
@@ -239,6 +241,8 @@ TEST(CaseReader, ReadsEverySection) {
   EXPECT_DOUBLE_EQ(p.time_max, 1.5);
   EXPECT_DOUBLE_EQ(p.time_out, 0.01);
   EXPECT_DOUBLE_EQ(p.parts_out_max, 0.5);
+  EXPECT_DOUBLE_EQ(p.stop_kinetic_ratio, 1e-6);
+  EXPECT_DOUBLE_EQ(p.stop_kinetic_after, 1.2);
   EXPECT_DOUBLE_EQ(p.rhop_out_min, 500);
   EXPECT_DOUBLE_EQ(p.rhop_out_max, 2000);
   EXPECT_TRUE(p.periodic[0]);
@@ -421,6 +425,8 @@ TEST(CaseReader, InlineBrokenVariants) {
       {R"(key="Visco" value="1e-6")", R"(key="Visco" value="1e-6x")", "parameter", "value", "decimal"},
       {R"(key="ViscoImplicit" value="1")", R"(key="ViscoImplicit" value="2")", "parameter", "value", "1 (implicit"},
       {R"(key="ViscoImplicitTolerance" value="1e-8")", R"(key="ViscoImplicitTolerance" value="0")", "parameter", "value", "0 < tol < 1"},
+      {R"(key="StopKineticRatio" value="1e-6")", R"(key="StopKineticRatio" value="1")", "parameter", "value", "0 <= r < 1"},
+      {R"(key="StopKineticAfter" value="1.2")", R"(key="StopKineticAfter" value="-1")", "parameter", "value", ">= 0"},
       {R"(key="ViscoImplicitTolerance" value="1e-8")", R"(key="ViscoImplicitTolerance" value="1")", "parameter", "value", "0 < tol < 1"},
       {R"(key="ViscoImplicitMaxIter" value="200")", R"(key="ViscoImplicitMaxIter" value="0")", "parameter", "value", "1 .. 1000000"},
       {R"(key="ViscoImplicitMaxIter" value="200")", R"(key="ViscoImplicitMaxIter" value="2.5")", "parameter", "value", "integer"},

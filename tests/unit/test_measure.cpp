@@ -1,5 +1,6 @@
 // fibersph-measure run as a program on synthetic snapshots with known answers: the flow front
-// ignores spray and boundary particles, its speed is the central difference; orientation bands
+// ignores spray and boundary particles, its speed is the central difference; the spread of a
+// layer on a plate gives the brute-force sector radii and extents; orientation bands
 // across y and z give hand-computed means and eigenvalues; bad input exits with code 1.
 #include <gtest/gtest.h>
 
@@ -307,6 +308,57 @@ TEST(MeasureOrient, BandMeansAndEigenvaluesMatchHandValues) {
   EXPECT_NE(r.out.find("0.195 m"), std::string::npos) << r.out;  // the fibre block's face
 }
 
+// A two-layer disc of fluid, radius 0.2, centred at (0.3, -0.2) on a boundary plate, with a
+// spray particle 0.5 out in one sector: every sector's radius is its outermost lattice point
+// (found here by brute force) plus dp/2, the centre is found as the centroid, the spray and
+// plate never count.
+TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
+  TempDir dir("fsph_measure");
+  const double cx = 0.3, cy = -0.2, R = 0.2, pi = std::acos(-1.0);
+  const int sectors = 6;
+  Particles p;
+  std::vector<double> far(sectors, 0.0);
+  double xlo = 1e9, xhi = -1e9, ylo = 1e9, yhi = -1e9;
+  for (int i = -25; i <= 25; ++i)
+    for (int j = -25; j <= 25; ++j) {
+      const double x = i * kDp, y = j * kDp, r = std::hypot(x, y);
+      for (int k = -2; k < 0; ++k) p.add(cx + x, cy + y, k * kDp, kKindFixedBound);
+      if (r > R) continue;
+      for (int k = 0; k < 2; ++k) p.add(cx + x, cy + y, k * kDp, kKindFluid);
+      const int sec = std::min(sectors - 1, int((std::atan2(y, x) + pi) / (2 * pi / sectors)));
+      far[sec] = std::max(far[sec], r);
+      xlo = std::min(xlo, x), xhi = std::max(xhi, x), ylo = std::min(ylo, y), yhi = std::max(yhi, y);
+    }
+  p.add(cx + 0.5, cy + 0.01, 0.0, kKindFluid);  // spray, sector of angle ~0
+  p.write(dir / "part_0000.fsph", 1.5, false);
+
+  const Result r = run_tool("spread '" + dir.path.string() + "' --sectors 6", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = rows_of(r.out);
+  ASSERT_EQ(rows.size(), 2u) << r.out;
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "radius_mean", "radius_min", "radius_max", "diameter_x",
+                                                "diameter_y", "height"}));
+  double mean = 0, lo = 1e9, hi = 0;
+  for (double f : far) mean += (f + kDp / 2) / sectors, lo = std::min(lo, f + kDp / 2), hi = std::max(hi, f + kDp / 2);
+  // The spray particle shifts the centroid by 0.5/N, which is below 1e-4 here; the radii move by less.
+  EXPECT_NEAR(std::stod(rows[1][0]), 1.5, 1e-12);
+  EXPECT_NEAR(std::stod(rows[1][1]), mean, 2e-4);
+  EXPECT_NEAR(std::stod(rows[1][2]), lo, 2e-4);
+  EXPECT_NEAR(std::stod(rows[1][3]), hi, 2e-4);
+  EXPECT_NEAR(std::stod(rows[1][4]), xhi - xlo + kDp, 1e-9);
+  EXPECT_NEAR(std::stod(rows[1][5]), yhi - ylo + kDp, 1e-9);
+  EXPECT_NEAR(std::stod(rows[1][6]), 2 * kDp, 1e-9);
+
+  // The exact centre given: the radii are the brute-force ones to round-off.
+  const Result c = run_tool("spread '" + dir.path.string() + "' --sectors 6 --cx 0.3 --cy -0.2", dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NEAR(std::stod(rows_of(c.out)[1][1]), mean, 1e-9);
+  // Without the neighbour test the spray is the edge of its sector.
+  const Result k0 = run_tool("spread '" + dir.path.string() + "' --sectors 6 --cx 0.3 --cy -0.2 --min-neighbours 0", dir);
+  ASSERT_EQ(k0.code, 0) << k0.err;
+  EXPECT_NEAR(std::stod(rows_of(k0.out)[1][3]), std::hypot(0.5, 0.01) + kDp / 2, 1e-9);
+}
+
 TEST(MeasureErrors, OneLineMessageAndExitCodeOne) {
   TempDir dir("fsph_measure");
   const std::string outdir = "'" + dir.path.string() + "'";
@@ -331,6 +383,9 @@ TEST(MeasureErrors, OneLineMessageAndExitCodeOne) {
   expect_error("front " + outdir + " --band 0.02", "--band does not apply to 'front'");
   expect_error("orient " + outdir + " --xmin 1 --xmax 0", "--xmin is larger than --xmax");
   expect_error("measure " + outdir, "unknown subcommand 'measure'");
+  expect_error("spread " + outdir + " --cx 0.1", "--cx and --cy go together");
+  expect_error("spread " + outdir + " --sectors 0", "--sectors needs a positive number");
+  expect_error("spread " + outdir + " --axis z", "--axis does not apply to 'spread'");
   expect_error("", "no subcommand");
   expect_error("front", "no output folder");
   std::ofstream(dir / "part_0001.fsph") << "FSPHSNAP";  // truncated
