@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # L-box (xml_cases/lbox/lbox_Def.xml, dp 0.01, 7.1 k particles, fibres, gate lifted at 1 m/s) to
-# TMAX (default 0.6 s) on one CPU thread: explicit and implicit viscosity at the case's m = 1 s, where
-# both are affordable, and implicit at m = 100 s (M100=0 skips it), where the explicit step would be
-# 100x shorter. Appends to bench/results/implicit_lbox.csv: steps, CPU seconds, CG iterations, the
+# TMAX (default 0.6 s) on one CPU thread: explicit and implicit viscosity at m = 1 s, where both are
+# affordable, and implicit at the case's m = 100 s (M100=0 skips it), where the explicit step would
+# be 100x shorter. Appends to bench/results/implicit_lbox.csv: steps, CPU seconds, CG iterations, the
 # smallest step against the explicit viscous limit of that m, and the front (fibersph-measure) at TMAX.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,8 +13,8 @@ CSV=bench/results/implicit_lbox.csv
 mkdir -p "$W" bench/results
 variant() {  # variant NAME M IMPLICIT
   local f="$W/$1_Def.xml"
-  sed -e "s#<HBP_m value=\"1\"#<HBP_m value=\"$2\"#" \
-      -e "s#<parameter key=\"TimeMax\"#<parameter key=\"ViscoImplicit\" value=\"$3\" /><parameter key=\"TimeMax\"#" \
+  sed -e "s#<HBP_m value=\"100\"#<HBP_m value=\"$2\"#" \
+      -e "s#<parameter key=\"ViscoImplicit\" value=\"1\"#<parameter key=\"ViscoImplicit\" value=\"$3\"#" \
       xml_cases/lbox/lbox_Def.xml > "$f"
   rm -rf "$W/$1"
   /usr/bin/time -f "%U %S" -o "$W/$1.cpu" "$BIN/fibersph" "$f" "$W/$1" -cpu --threads 1 --tmax "$TMAX" --quiet \

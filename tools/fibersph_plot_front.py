@@ -14,7 +14,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fibersph_render_orient import Fail, start_xvfb  # noqa: E402
+from fibersph_render_orient import Fail, with_display  # noqa: E402
 
 COLOURS = [(0.12, 0.35, 0.75), (0.85, 0.1, 0.1), (0.1, 0.6, 0.2), (0.9, 0.55, 0.0), (0.5, 0.2, 0.7)]
 
@@ -120,19 +120,7 @@ def plot(a):
 
 
 def main(argv):
-    a = parse_args(argv)
-    xvfb = None
-    try:
-        xvfb = start_xvfb(a)
-        plot(a)
-    except Fail as e:
-        print(f"fibersph_plot_front: error: {e}", file=sys.stderr)
-        return 1
-    finally:
-        if xvfb:
-            xvfb.terminate()
-            xvfb.wait()
-    return 0
+    return with_display("fibersph_plot_front", parse_args(argv), plot)
 
 
 if __name__ == "__main__":

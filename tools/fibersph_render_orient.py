@@ -334,20 +334,25 @@ def render(a):
     print(f"{a.output}: {what} of {n_in} particles{when}, dp {dp:.4g}, {a.view} view, colour {title}")
 
 
-def main(argv):
-    a = parse_args(argv)
+def with_display(prog, a, draw_png):
+    """draw_png(a) with an X display (a private Xvfb where none is set); exit status 0, or 1
+    with a one-line message for a Fail."""
     xvfb = None
     try:
         xvfb = start_xvfb(a)
-        render(a)
+        draw_png(a)
     except Fail as e:
-        print(f"fibersph_render_orient: error: {e}", file=sys.stderr)
+        print(f"{prog}: error: {e}", file=sys.stderr)
         return 1
     finally:
         if xvfb:
             xvfb.terminate()
             xvfb.wait()
     return 0
+
+
+def main(argv):
+    return with_display("fibersph_render_orient", parse_args(argv), render)
 
 
 if __name__ == "__main__":

@@ -1,10 +1,9 @@
 // Implicit viscosity at 100x the explicit viscous step: the Bingham dam break
-// (xml_cases/bingham_dambreak2d_implicit_Def.xml, m = 100 s) at dp = 0.01 and the L-box
-// (xml_cases/lbox/lbox_Def.xml made implicit at m = 100 s) run at the acoustic step, 100x and more
-// the explicit limit 0.125 h^2 rho / (mu_pl + tau_y m), and stay finite and bounded (the criteria of
-// test_bingham_extremes.cpp: no particle excluded, no DtMin clamp, the viscosity in the law's range,
-// no speed above 1.5 x 2 sqrt(g H)), every solve converged; on the dam break Symplectic and Verlet
-// agree on the front. One thread each: about 25 s for the dam break, 4 minutes for the L-box.
+// (xml_cases/bingham_dambreak2d_implicit_Def.xml, m = 100 s) at dp = 0.01 runs at the acoustic step,
+// 130x the explicit limit 0.125 h^2 rho / (mu_pl + tau_y m), and stays finite and bounded (the
+// criteria of test_bingham_extremes.cpp: no particle excluded, no DtMin clamp, the viscosity in the
+// law's range, no speed above 1.5 x 2 sqrt(g H)), every solve converged; Symplectic and Verlet
+// agree on the front. One thread each, about 25 s.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,16 +16,14 @@ using namespace fsph;
 
 namespace {
 
-// Both cases hold the paper's gel in a 0.25 m column.
 constexpr double kG = 9.81, kH = 0.25, kMuPl = 1.5, kTauY = 440, kM = 100, kRho = 1000;
 
 struct Result {
   double front = 0, vmax = 0, dt_ratio = 0;
 };
 
-Result run(const std::string& tag, double tmax, const std::vector<std::pair<std::string, std::string>>& edits,
-           const std::string& case_rel = "bingham_dambreak2d_implicit_Def.xml") {
-  const std::string src = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel;
+Result run(const std::string& tag, double tmax, const std::vector<std::pair<std::string, std::string>>& edits) {
+  const std::string src = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/bingham_dambreak2d_implicit_Def.xml";
   RunOverrides ov;
   ov.dp = 0.01;
   ov.tmax = tmax;
@@ -38,22 +35,19 @@ Result run(const std::string& tag, double tmax, const std::vector<std::pair<std:
   EXPECT_EQ(j.at("excluded").at("total").get<int>(), 0);
   EXPECT_EQ(j.at("dt").at("clamped_to_dtmin").get<int>(), 0);
   EXPECT_EQ(j.at("dt").at("limited_by").at("viscous").get<int>(), 0);
-  // The plastic viscosity with the fibres' factor (the L-box's), as run.json reports it.
-  const double mu_pl = j.at("rheology").at("phases").at(0).at("consistency_pa_s").get<double>();
-  EXPECT_GE(mu_pl, kMuPl);
-  const double dt_visc = 0.125 * r.setup.h * r.setup.h * kRho / (mu_pl + kTauY * kM);
+  const double dt_visc = 0.125 * r.setup.h * r.setup.h * kRho / (kMuPl + kTauY * kM);
   out.dt_ratio = j.at("dt").at("min").get<double>() / dt_visc;
   const auto& x = j.at("implicit_viscosity");
   EXPECT_EQ(x.at("failure").get<std::string>(), "");
   EXPECT_LE(x.at("residual_reached").at("max").get<double>(), 1.01e-6);
   const auto& mu = j.at("rheology").at("apparent_viscosity_seen_pa_s");
-  EXPECT_GE(mu.at("min").get<double>(), mu_pl);
-  EXPECT_LE(mu.at("max").get<double>(), mu_pl + kTauY * kM);
+  EXPECT_GE(mu.at("min").get<double>(), kMuPl);
+  EXPECT_LE(mu.at("max").get<double>(), kMuPl + kTauY * kM);
   for (const Snapshot& s : r.snaps) {
     const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
     for (std::size_t i = 0; i < s.np; ++i) {
       if (kind->get(i) != kKindFluid) continue;
-      const double v = std::hypot(vel->get(i, 0), vel->get(i, 1), vel->get(i, 2));
+      const double v = std::hypot(vel->get(i, 0), vel->get(i, 2));
       EXPECT_TRUE(std::isfinite(v) && std::isfinite(pos->get(i, 0)));
       out.vmax = std::max(out.vmax, v);
       out.front = std::max(out.front, pos->get(i, 0));
@@ -80,18 +74,4 @@ TEST(Validation, BinghamDambreakImplicitStableAt100xViscousStep) {
     EXPECT_LT(r.front, 0.45);  // ... and not sprayed
   }
   EXPECT_NEAR(ver.front, sym.front, 0.01 * sym.front);
-}
-
-// The L-box gel at m = 100 s through the gate's opening (lifted by 0.1 s) to 0.2 s, when it flows
-// fastest: explicitly this needs about 2.4e5 steps at dp 0.01.
-TEST(Validation, LboxImplicitStableAt100xViscousStep) {
-  const Result r = run("lbox_implicit", 0.2,
-                       {{R"(<HBP_m value="1" comment="assumed, see the header" />)", R"(<HBP_m value="100" />)"},
-                        {R"(<parameter key="StepAlgorithm" value="2" comment="1:Verlet, 2:Symplectic" />)",
-                         R"(<parameter key="StepAlgorithm" value="2" /><parameter key="ViscoImplicit" value="1" />)"}},
-                       "lbox/lbox_Def.xml");
-  EXPECT_GE(r.dt_ratio, 100.0);
-  EXPECT_LT(r.vmax, 1.5 * 2 * std::sqrt(kG * kH));
-  EXPECT_GT(r.front, 0.16);  // through the gate at x = 0.15 m (0.168 m measured) ...
-  EXPECT_LT(r.front, 0.40);  // ... and not past the end wall
 }

@@ -15,19 +15,27 @@
        Carbopol-type gels slip strongly on smooth acrylic walls; with no-slip walls the yield stress on the
        two side walls nearly carries the column (2 x 0.25 m x 440 Pa = 220 N/m against 245 N/m of weight)
        and the gel hardly leaves the reservoir; with free slip (0) it reaches the end wall by 0.35 s;
-       0.25 gives 19 cm at 0.55 s; 0.1 gives 30 cm at 0.6 s, decelerating (dp 0.01);
-     - Papanastasiou m = 1 s, no viscosity cap: the zero-shear viscosity mu_pl + tau_y m = 441.5 Pa s sets
-       the explicit viscous time step (about 9400 steps for 0.8 s at dp 0.01). A larger m stops the gel
-       more abruptly (closer to the experiment) at proportionally more steps: the implicit viscosity of
-       issue 7 removes that cost. m = 1 s is an approximation: below a shear rate of about 1 1/s the gel
-       creeps as a 441 Pa s liquid instead of standing still;
+       0.25 gives 19 cm at 0.55 s; 0.1 gives 30 cm at 0.6 s, decelerating (dp 0.01, m = 1 s);
+     - Papanastasiou m = 100 s with implicit viscosity (ViscoImplicit 1), no viscosity cap: below a shear
+       rate of about 0.01 1/s the gel stands still, as a yield-stress gel does. At m = 1 s it crept on as a
+       441 Pa s liquid (30 cm at 0.6 s, still at half its peak speed: never "nearly stopped"). Explicitly
+       m = 100 s would need about 7e5 steps for 0.6 s at dp 0.01 (viscous limit 8.5e-7 s); implicitly
+       the acoustic limit sets the step (about 4000 steps);
+     - coefh 0.75 (h = 1.3 dp, DualSPHysics' usual is 1.0, h = 1.73 dp): the gel beyond the gate is a
+       layer a few cm thick, and the wider kernel holds it back (the slump-flow study,
+       bench/results/slump_study.md: a 3.7 cm layer spread 25-34 % short with h = 1.73 dp, 12-13 % with
+       1.3 dp). At dp 0.01 with coefh 1.0 this L-box front stopped at 24.5 cm, with 0.75 at 25.4 cm;
      - fibre aspect ratio 50 (e.g. 25 mm x 0.5 mm synthetic fibres), C_I = 0.01 (a dilute suspension,
        nf = 0.5 % of r = 50: phi r = 0.25, the semi-dilute range where C_I ~ 0.01 is usual), IBOF
        closure, isotropic start (the gel was mixed).
-     Result at dp 0.01 (2026-12-13, bench/results/lbox_param_study.md): front 30.2 cm at 0.6 s (peak speed
-     0.40 m/s at 0.2 s, 0.21 m/s at 0.6 s: it decelerates but has not nearly stopped), side-wall bands
-     a_yy 0.15 and a_xx 0.65 > centre 0.60, centre lambda_max 0.604.
-     TimeMax 0.8 s covers the 0.6 s of the paper's observation with a snapshot on each side.
+     Result at dp 0.01 (2026-12-13, 7.1 k particles, about 12 minutes on one core): the front peaks at
+     0.32 m/s at 0.3 s and stands at 25.4 cm from 0.5 s on (0.003 m/s at 0.6 s); beyond the gate the
+     side-wall bands have a_yy 0.19 and a_xx 0.65 > centre 0.53, centre lambda_max 0.53. The experiment's
+     front is at 32 cm: with these assumptions the gel stops 6.6 cm short, and the front still moves with
+     dp (22.2, 23.5, 25.4 cm at dp 0.015, 0.0125, 0.01: bench/results/lbox_resolution.md).
+     The study of reservoir, gate speed and wall slip (bench/results/lbox_param_study.md) was made at
+     m = 1 s with the arithmetic pair viscosity and is out of date.
+     TimeMax 0.65 s covers the 0.6 s of the paper's observation with a snapshot after it.
      The 32 cm mark is read from the back wall (x = 0). -->
 <case app="FiberSPH">
     <casedef>
@@ -41,7 +49,7 @@
             <speedsystem value="0" auto="true" />
             <coefsound value="10" />
             <speedsound value="0" auto="true" />
-            <coefh value="1.0" />
+            <coefh value="0.75" comment="h = 1.3 dp: resolves the thin layer beyond the gate, see the header" />
             <cflnumber value="0.2" />
             <h value="0" auto="true" />
             <b value="0" auto="true" />
@@ -90,13 +98,14 @@
     <execution>
         <parameters>
             <parameter key="StepAlgorithm" value="2" comment="1:Verlet, 2:Symplectic" />
+            <parameter key="ViscoImplicit" value="1" comment="backward-Euler viscous term: the acoustic step at m = 100 s" />
             <parameter key="Kernel" value="2" comment="1:Cubic Spline, 2:Wendland" />
             <parameter key="ViscoTreatment" value="3" comment="laminar; the phase gives the viscosity" />
             <parameter key="Visco" value="0" />
             <parameter key="ViscoBoundFactor" value="0.1" comment="partial wall slip, see the header" />
             <parameter key="DensityDT" value="2" comment="Fourtakas" />
             <parameter key="DensityDTvalue" value="0.1" />
-            <parameter key="TimeMax" value="0.8" units_comment="seconds" />
+            <parameter key="TimeMax" value="0.65" units_comment="seconds" />
             <parameter key="TimeOut" value="0.05" units_comment="seconds" />
             <parameter key="RhopOutMin" value="700" />
             <parameter key="RhopOutMax" value="1300" />
@@ -111,7 +120,7 @@
                     <rhop value="1000" />
                     <visco value="0.0015" comment="1.5 Pa s / 1000 kg/m^3" />
                     <tau_yield value="0.44" comment="440 Pa / 1000 kg/m^3" />
-                    <HBP_m value="1" comment="assumed, see the header" />
+                    <HBP_m value="100" comment="assumed, see the header" />
                     <HBP_n value="1" />
                 </phase>
             </nnphases>
