@@ -3,8 +3,9 @@
 // 1e-6 of its peak, StopKineticRatio) well before TimeMax; no particle is lost; the spread is round;
 // the radius at rest against Roussel & Coussot's thin-layer stoppage relation
 // tau_y = 225 rho g Omega^2 / (128 pi^2 R^5). FIBERSPH_SLUMP_DP sets dp (default 0.02: about 4
-// minutes on one thread). The relation's 10 % holds only once the 3.7 cm final layer is resolved
-// (bench/results/slump_study.md); the default resolution's bound is that study's coarse figure.
+// minutes on one thread). At dp 0.02 the 3.7 cm final layer is under two smoothing lengths thick
+// and R is 13 % short: the bound there is 15 %. The 10 % is asserted for dp <= 0.0075,
+// which does not pass yet: finer runs spread four-fold along the lattice (bench/results/slump_study.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
