@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """One CSV row for a finished slump run: the spread radius at rest (fibersph-measure spread, last
 snapshot) against Roussel & Coussot's thin-layer stoppage relation
-tau_y = 225 rho g Omega^2 / (128 pi^2 R^5), Omega = fluid particles kept x dp^3.
+tau_y = 225 rho g Omega^2 / (128 pi^2 R^5), Omega = mass of the fluid kept / rho0.
 usage: slump_spread.py OUTDIR MEASURE_BIN LABEL   (prints the header with --header)"""
 import json, math, subprocess, sys
 
@@ -17,8 +17,10 @@ def main():
     j = json.load(open(f"{out}/run.json"))
     ph = j["rheology"]["phases"][0]
     rho, tau, dp = j["constants"]["rho0"], ph["yield_stress_pa"], j["constants"]["dp"]
-    # The volume on the plate: particles that fell off it (excluded) do not count.
-    omega = (j["particles"]["fluid"] - j["excluded"]["total"]) * dp ** 3
+    # The volume on the plate: mass / rho0 of the particles kept (any lattice: a body-centred one
+    # holds dp^3 / 2 per particle); those that fell off (excluded) do not count.
+    c = j["constants"]
+    omega = (j["particles"]["fluid"] - j["excluded"]["total"]) * c["massfluid"] / c["rho0"]
     g = 9.81
     r_rc = (225 * rho * g * omega ** 2 / (128 * math.pi ** 2 * tau)) ** 0.2
     rows = subprocess.run([measure, "spread", out], check=True, capture_output=True, text=True).stdout.split()

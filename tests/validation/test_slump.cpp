@@ -35,7 +35,7 @@ TEST(Validation, SlumpFlowStopsNearRousselCoussotRadius) {
 
   const auto& ph = j.at("rheology").at("phases").at(0);
   const double tau_y = ph.at("yield_stress_pa").get<double>(), rho = r.setup.rho0, g = 9.81, pi = std::acos(-1.0);
-  const double omega = double(fluid - lost) * std::pow(r.setup.dp, 3);
+  const double omega = double(fluid - lost) * r.setup.massfluid / rho;  // any lattice
   const double r_rc = std::pow(225 * rho * g * omega * omega / (128 * pi * pi * tau_y), 0.2);
   const double h0 = std::sqrt(2 * tau_y * r_rc / (rho * g));  // the thin layer's centre height
   ASSERT_FALSE(r.snaps.empty());
