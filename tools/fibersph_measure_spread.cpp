@@ -21,19 +21,26 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
     for (std::size_t i = 0; i < f.size(); ++i) sx += f.pos(i)[0], sy += f.pos(i)[1];
     r.cx = sx / double(f.size()), r.cy = sy / double(f.size());
   }
-  const double pi = std::acos(-1.0), width = 2 * pi / o.sectors, cx = r.cx, cy = r.cy;
+  const double pi = std::acos(-1.0), width = 2 * pi / o.sectors;
   const int k = o.min_neighbours;
+  // One walk from the outermost particle in: each sector takes its first supported particle.
+  std::vector<std::pair<double, std::uint32_t>> by_radius(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i)
+    by_radius[i] = {std::hypot(f.pos(i)[0] - r.cx, f.pos(i)[1] - r.cy), std::uint32_t(i)};
+  std::sort(by_radius.begin(), by_radius.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  r.sector_radius.assign(o.sectors, nan);
+  int filled = 0;
+  for (const auto& [rr, i] : by_radius) {
+    const double a = std::atan2(f.pos(i)[1] - r.cy, f.pos(i)[0] - r.cx) + pi;  // 0 .. 2 pi
+    const int sec = std::min(o.sectors - 1, int(a / width));
+    if (!std::isnan(r.sector_radius[sec]) || !f.supported(i, k)) continue;
+    r.sector_radius[sec] = rr + 0.5 * o.dp;
+    if (++filled == o.sectors) break;
+  }
   double sum = 0;
   int counted = 0;
   r.radius_min = std::numeric_limits<double>::infinity(), r.radius_max = -r.radius_min;
-  for (int sec = 0; sec < o.sectors; ++sec) {
-    const double rr = f.largest([&](const double* x) {
-      const double a = std::atan2(x[1] - cy, x[0] - cx) + pi;  // 0 .. 2 pi
-      const int in = std::min(o.sectors - 1, int(a / width));
-      return in == sec ? std::hypot(x[0] - cx, x[1] - cy) : nan;
-    }, k);
-    const double edge = rr + 0.5 * o.dp;
-    r.sector_radius.push_back(edge);
+  for (const double edge : r.sector_radius) {
     if (std::isnan(edge)) continue;
     sum += edge, ++counted;
     r.radius_min = std::min(r.radius_min, edge), r.radius_max = std::max(r.radius_max, edge);

@@ -67,55 +67,52 @@ def plot(a):
         raise Fail(f"'{out_dir}': no such folder for the PNG")
     curves = [read_front(c) for c in a.csv]
     labels = a.label or [os.path.splitext(os.path.basename(c))[0] for c in a.csv]
+    # One table, one chart representation: ParaView's chart drew neither a second
+    # representation nor the points after a nan. So every curve shares the time column and a
+    # mark is a dashed level line at its front value across the whole time range.
+    times = [t for t, _ in curves[0]]
+    for c, path in zip(curves[1:], a.csv[1:]):
+        if [t for t, _ in c] != times:
+            raise Fail(f"'{path}': other snapshot times than '{a.csv[0]}' (plot runs of equal TimeOut)")
+    cols = [(lab, [x for _, x in c], False) for lab, c in zip(labels, curves)]
+    cols += [(f"{m[2]} ({m[1]:g} m at {m[0]:g} s)", [m[1]] * len(times), True) for m in a.mark]
+    names = [f"s{k}" for k in range(len(cols))]
     import paraview.simple as pv
     view = pv.CreateView("XYChartView")
-    tmp = tempfile.mkdtemp(prefix="fsph_plot_")
     try:
-        view.ViewSize = list(a.size)
-        view.ChartTitle = a.title
-        view.LeftAxisTitle = "front position (m)"
-        view.BottomAxisTitle = "time (s)"
-        view.ShowLegend = 1
-        # One table, one chart representation: ParaView's chart drew neither a second
-        # representation nor the points after a nan. So every curve shares the time column and a
-        # mark is a dashed level line at its front value across the whole time range.
-        times = [t for t, _ in curves[0]]
-        for c, path in zip(curves[1:], a.csv[1:]):
-            if [t for t, _ in c] != times:
-                raise Fail(f"'{path}': other snapshot times than '{a.csv[0]}' (plot runs of equal TimeOut)")
-        cols = [(lab, [x for _, x in c], False) for lab, c in zip(labels, curves)]
-        cols += [(f"{m[2]} ({m[1]:g} m at {m[0]:g} s)", [m[1]] * len(times), True) for m in a.mark]
-        names = [f"s{k}" for k in range(len(cols))]
-        f = os.path.join(tmp, "front.csv")
-        with open(f, "w") as out:
-            out.write("t," + ",".join(names) + "\n")
-            for i, t in enumerate(times):
-                out.write(f"{t!r}," + ",".join(repr(c[1][i]) for c in cols) + "\n")
-        xs = [x for c in cols for x in c[1]]
-        for axis, v in (("Bottom", times), ("Left", xs)):
-            lo, hi = min(v), max(v)
-            pad = 0.05 * (hi - lo) if hi > lo else 0.05 * max(abs(hi), 1e-3)
-            setattr(view, axis + "AxisUseCustomRange", 1)
-            setattr(view, axis + "AxisRangeMinimum", lo - pad)
-            setattr(view, axis + "AxisRangeMaximum", hi + pad)
-        d = pv.Show(pv.CSVReader(FileName=[f]), view, "XYChartRepresentation")
-        d.UseIndexForXAxis = 0
-        d.XArrayName = "t"
-        d.SeriesVisibility = names
-        label, thick, style, colour = [], [], [], []
-        for k, (lab, _, mark) in enumerate(cols):
-            n = names[k]
-            label += [n, lab]
-            thick += [n, "2" if mark else "3"]
-            style += [n, "2" if mark else "1"]  # dashed for marks
-            colour += [n] + [str(c) for c in COLOURS[k % len(COLOURS)]]
-        d.SeriesLabel, d.SeriesLineThickness, d.SeriesLineStyle, d.SeriesColor = label, thick, style, colour
-        pv.SaveScreenshot(a.output, view, ImageResolution=list(a.size))
+        with tempfile.TemporaryDirectory(prefix="fsph_plot_") as tmp:
+            view.ViewSize = list(a.size)
+            view.ChartTitle = a.title
+            view.LeftAxisTitle = "front position (m)"
+            view.BottomAxisTitle = "time (s)"
+            view.ShowLegend = 1
+            f = os.path.join(tmp, "front.csv")
+            with open(f, "w") as out:
+                out.write("t," + ",".join(names) + "\n")
+                for i, t in enumerate(times):
+                    out.write(f"{t!r}," + ",".join(repr(c[1][i]) for c in cols) + "\n")
+            xs = [x for c in cols for x in c[1]]
+            for axis, v in (("Bottom", times), ("Left", xs)):
+                lo, hi = min(v), max(v)
+                pad = 0.05 * (hi - lo) if hi > lo else 0.05 * max(abs(hi), 1e-3)
+                setattr(view, axis + "AxisUseCustomRange", 1)
+                setattr(view, axis + "AxisRangeMinimum", lo - pad)
+                setattr(view, axis + "AxisRangeMaximum", hi + pad)
+            d = pv.Show(pv.CSVReader(FileName=[f]), view, "XYChartRepresentation")
+            d.UseIndexForXAxis = 0
+            d.XArrayName = "t"
+            d.SeriesVisibility = names
+            label, thick, style, colour = [], [], [], []
+            for k, (lab, _, mark) in enumerate(cols):
+                n = names[k]
+                label += [n, lab]
+                thick += [n, "2" if mark else "3"]
+                style += [n, "2" if mark else "1"]  # dashed for marks
+                colour += [n] + [str(c) for c in COLOURS[k % len(COLOURS)]]
+            d.SeriesLabel, d.SeriesLineThickness, d.SeriesLineStyle, d.SeriesColor = label, thick, style, colour
+            pv.SaveScreenshot(a.output, view, ImageResolution=list(a.size))
     finally:
         pv.Delete(view)  # else Debian's X build fails at exit (GLXBadContext)
-        for f in os.listdir(tmp):
-            os.remove(os.path.join(tmp, f))
-        os.rmdir(tmp)
     print(f"{a.output}: {len(curves)} front curve(s), {len(a.mark)} mark(s)")
 
 
