@@ -7,12 +7,13 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
 ENGINE=${ENGINE:-gpu}
+CASE=${CASE:-xml_cases/lbox/lbox_Def.xml}  # or a variant of it (bench/lbox_1m.sh)
 W=${W:-/tmp/fsph_lbox_rate}
 mkdir -p "$W"
 echo "dp,particles,fluid,steps,wall_s,ns_per_particle_step,cg_iter_per_step,mean_dt_s,est_steps_0.6s,est_wall_0.6s_s,gpu_bytes_per_particle"
 for dp in ${DPS:-0.0018}; do
   out="$W/${ENGINE}_dp$dp"; rm -rf "$out"
-  if ! "$BIN/fibersph" xml_cases/lbox/lbox_Def.xml "$out" -"$ENGINE" --dp "$dp" --max-steps "${STEPS:-300}" \
+  if ! "$BIN/fibersph" "$CASE" "$out" -"$ENGINE" --dp "$dp" --max-steps "${STEPS:-300}" \
        --tout 1 --quiet ${EXTRA:-} > "$out.log" 2>&1; then
     echo "dp $dp failed:"; tail -3 "$out.log"; continue
   fi

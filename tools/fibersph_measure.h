@@ -57,7 +57,11 @@ struct SpreadStats {
   double cx = 0, cy = 0;
   double radius_mean = 0, radius_min = 0, radius_max = 0;  // over the sectors
   double diameter_x = 0, diameter_y = 0;  // extent of the supported fluid along x and y, edges included
-  double height = 0;                      // top of the supported fluid above its bottom, edges included
+  double height = 0;                      // top of the supported fluid above its bottom, edges included,
+                                          // below a mould's lower edge (where there is a mould)
+  // Fluid above the lowest moving-boundary particle: in a lifted mould or stuck to it, not on the
+  // plate (0 without moving boundaries). A stoppage relation takes the volume without it.
+  std::size_t on_mould = 0;
   std::vector<double> sector_radius;      // NaN for a sector without fluid
 };
 SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o);

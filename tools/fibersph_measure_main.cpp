@@ -34,13 +34,15 @@ const char* const kUsage =
     "  does not count; nan when no particle qualifies. speed = central difference of front over t\n"
     "  (one-sided at the first and last snapshot; nan for a single snapshot).\n"
     "\n"
-    "spread: one row per snapshot, columns t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height.\n"
+    "spread: one row per snapshot, columns t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height,on_mould.\n"
     "  For a fluid spreading on a horizontal plate (z up), e.g. a slump flow. The radius of each of\n"
     "  N equal angular sectors (--sectors, default 8) about (cx, cy) (default: the fluid's centroid)\n"
     "  is the horizontal distance to its outermost particle that has K fluid neighbours within\n"
     "  1.5 dp (as for front), plus dp/2: the fluid's edge. diameter_x, diameter_y: extents of those\n"
     "  particles along x and y plus dp (the two diameters of a slump-flow test); height: their\n"
-    "  extent along z plus dp.\n"
+    "  extent along z plus dp. Where the case has a moving boundary (a mould), fluid level with its\n"
+    "  lowest particle or above is in the mould or stuck to it: on_mould counts it, and the\n"
+    "  extents leave it out.\n"
     "\n"
     "orient: one snapshot (nearest to --time, default the last), one row per band, columns\n"
     "  band,count,a_xx,a_yy,a_zz,a_xy,a_xz,a_yz,lambda_max_of_mean,mean_lambda_max,mean_a_xx,mean_a_yy\n"
@@ -143,13 +145,13 @@ int run_front(const Options& o) {
 
 int run_spread(const Options& o) {
   const auto files = snapshots_of(o.outdir);
-  std::string csv = "t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height\n";
+  std::string csv = "t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height,on_mould\n";
   for (const auto& file : files) {
     const Snapshot s = read_snapshot(file);
     const double dp = snapshot_dp(s, file, o.dp);
     const SpreadStats r = spread_stats(s, SpreadOptions{o.cx, o.cy, o.sectors, o.min_neighbours, 1.5 * dp, dp});
     csv += fmt(s.time) + "," + fmt(r.radius_mean) + "," + fmt(r.radius_min) + "," + fmt(r.radius_max) + "," +
-           fmt(r.diameter_x) + "," + fmt(r.diameter_y) + "," + fmt(r.height) + "\n";
+           fmt(r.diameter_x) + "," + fmt(r.diameter_y) + "," + fmt(r.height) + "," + std::to_string(r.on_mould) + "\n";
   }
   emit(o, csv, "spread of " + std::to_string(files.size()) + " snapshots");
   return 0;

@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include "fibersph_measure.h"
+#include "particles/particle_view.h"
 
 namespace fsph::tools {
 
@@ -11,6 +12,12 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   SpreadStats r;
   r.cx = o.cx, r.cy = o.cy;
+  // A fluid particle level with the rim or above it sits in or on the mould.
+  double rim = std::numeric_limits<double>::infinity();
+  const SnapshotField *pos = s.find("pos"), *kind = s.find("kind");
+  for (std::size_t i = 0; i < s.np; ++i)
+    if (kind->get(i) == kKindMovingBound) rim = std::min(rim, pos->get(i, 2));
+  for (std::size_t i = 0; i < f.size(); ++i) r.on_mould += f.pos(i)[2] >= rim;
   if (f.size() == 0) {
     r.radius_mean = r.radius_min = r.radius_max = r.diameter_x = r.diameter_y = r.height = nan;
     r.sector_radius.assign(o.sectors, nan);
@@ -48,7 +55,9 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
   r.radius_mean = counted ? sum / counted : nan;
   if (!counted) r.radius_min = r.radius_max = nan;
   auto extent = [&](int c) {
-    return f.largest([c](const double* x) { return x[c]; }, k) + f.largest([c](const double* x) { return -x[c]; }, k) + o.dp;
+    auto below = [rim, nan](const double* x, double v) { return x[2] < rim ? v : nan; };
+    return f.largest([&](const double* x) { return below(x, x[c]); }, k) +
+           f.largest([&](const double* x) { return below(x, -x[c]); }, k) + o.dp;
   };
   r.diameter_x = extent(0), r.diameter_y = extent(1);
   r.height = extent(2);

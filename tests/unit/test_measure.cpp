@@ -337,7 +337,7 @@ TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
   const auto rows = rows_of(r.out);
   ASSERT_EQ(rows.size(), 2u) << r.out;
   EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "radius_mean", "radius_min", "radius_max", "diameter_x",
-                                                "diameter_y", "height"}));
+                                                "diameter_y", "height", "on_mould"}));
   double mean = 0, lo = 1e9, hi = 0;
   for (double f : far) mean += (f + kDp / 2) / sectors, lo = std::min(lo, f + kDp / 2), hi = std::max(hi, f + kDp / 2);
   // The spray particle shifts the centroid by 0.5/N, which is below 1e-4 here; the radii move by less.
@@ -348,6 +348,7 @@ TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
   EXPECT_NEAR(std::stod(rows[1][4]), xhi - xlo + kDp, 1e-9);
   EXPECT_NEAR(std::stod(rows[1][5]), yhi - ylo + kDp, 1e-9);
   EXPECT_NEAR(std::stod(rows[1][6]), 2 * kDp, 1e-9);
+  EXPECT_EQ(rows[1][7], "0");
 
   // The exact centre given: the radii are the brute-force ones to round-off.
   const Result c = run_tool("spread '" + dir.path.string() + "' --sectors 6 --cx 0.3 --cy -0.2", dir);
@@ -357,6 +358,32 @@ TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
   const Result k0 = run_tool("spread '" + dir.path.string() + "' --sectors 6 --cx 0.3 --cy -0.2 --min-neighbours 0", dir);
   ASSERT_EQ(k0.code, 0) << k0.err;
   EXPECT_NEAR(std::stod(rows_of(k0.out)[1][3]), std::hypot(0.5, 0.01) + kDp / 2, 1e-9);
+}
+
+// A lifted mould ring (moving boundary) 10 dp above a one-layer disc, with fluid stuck level with
+// its lower edge and above it: that fluid is counted in on_mould and left out of the extents.
+TEST(MeasureSpread, FluidInALiftedMouldIsCountedApart) {
+  TempDir dir("fsph_measure");
+  Particles p;
+  int stuck = 0;
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -10; j <= 10; ++j) {
+      p.add(i * kDp, j * kDp, -kDp, kKindFixedBound);
+      p.add(i * kDp, j * kDp, 0.0, kKindFluid);
+      const double r = std::hypot(i, j);
+      if (r > 4 && r <= 5) p.add(i * kDp, j * kDp, 10 * kDp, kKindMovingBound);
+      if (r > 3 && r <= 4)
+        for (int k = 10; k < 13; ++k) p.add(i * kDp, j * kDp, k * kDp, kKindFluid), ++stuck;
+    }
+  p.write(dir / "part_0000.fsph", 2.0, false);
+  const Result r = run_tool("spread '" + dir.path.string() + "' --cx 0 --cy 0", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = rows_of(r.out);
+  ASSERT_EQ(rows.size(), 2u) << r.out;
+  EXPECT_GT(stuck, 0);
+  EXPECT_EQ(rows[1][7], std::to_string(stuck));
+  EXPECT_NEAR(std::stod(rows[1][6]), kDp, 1e-9);  // the layer alone
+  EXPECT_NEAR(std::stod(rows[1][4]), 21 * kDp, 1e-9);
 }
 
 TEST(MeasureErrors, OneLineMessageAndExitCodeOne) {

@@ -35,20 +35,21 @@ TEST(Validation, SlumpFlowStopsNearRousselCoussotRadius) {
 
   const auto& ph = j.at("rheology").at("phases").at(0);
   const double tau_y = ph.at("yield_stress_pa").get<double>(), rho = r.setup.rho0, g = 9.81, pi = std::acos(-1.0);
-  const double omega = double(fluid - lost) * r.setup.massfluid / rho;  // any lattice
-  const double r_rc = std::pow(225 * rho * g * omega * omega / (128 * pi * pi * tau_y), 0.2);
-  const double h0 = std::sqrt(2 * tau_y * r_rc / (rho * g));  // the thin layer's centre height
   ASSERT_FALSE(r.snaps.empty());
   const Snapshot& last = r.snaps.back();
   const tools::SpreadStats s =
       tools::spread_stats(last, {0.0, 0.0, 8, 3, 1.5 * r.setup.dp, r.setup.dp});
+  // Any lattice; what fell off or stays on the lifted mould is not on the plate.
+  const double omega = double(fluid - lost - s.on_mould) * r.setup.massfluid / rho;
+  const double r_rc = std::pow(225 * rho * g * omega * omega / (128 * pi * pi * tau_y), 0.2);
+  const double h0 = std::sqrt(2 * tau_y * r_rc / (rho * g));  // the thin layer's centre height
   const double err = s.radius_mean / r_rc - 1;
   std::printf("slump dp=%.4f: stopped at t=%.3f s after %llu steps (kinetic energy peak %.3g J at %.3f s); spread "
               "radius %.4f m (sectors %.4f-%.4f, diameters %.4f/%.4f m), height %.4f m; Roussel & Coussot: R %.4f m, "
-              "h0 %.4f m; error %+.2f %%\n",
+              "h0 %.4f m; error %+.2f %%; %zu fluid particles on the mould\n",
               r.setup.dp, r.outcome.time, (unsigned long long)r.outcome.steps, ke.at("peak_j").get<double>(),
               ke.at("peak_time_s").get<double>(), s.radius_mean, s.radius_min, s.radius_max, s.diameter_x,
-              s.diameter_y, s.height, r_rc, h0, 100 * err);
+              s.diameter_y, s.height, r_rc, h0, 100 * err, s.on_mould);
   EXPECT_LT((s.radius_max - s.radius_min) / s.radius_mean, 0.05);  // round: the lattice shows, nothing else
   // The spread only grows once the flow has left the mould (no recoil): radius at 1 s <= at rest.
   for (const Snapshot& sn : r.snaps)
