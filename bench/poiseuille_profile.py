@@ -3,7 +3,7 @@
 plates at z = 0 and 2H = 1 cm, flow along x) from its last snapshot, against the analytic Bingham
 solution (PHYSICS.md section 4), and against another run when given.
 
-    poiseuille_profile.py RUN [REFERENCE_RUN] [--time T] [--tau-y 25 --mu 1 --g 10]
+    poiseuille_profile.py RUN [REFERENCE_RUN] [--time T | --since T] [--tau-y 25 --mu 1 --g 10]
 Prints: plug velocity (centre layers |y| < y0/2), its error against the analytic one, and with a
 reference run the plug velocity difference and the RMS of the layer-profile difference, both in
 percent of the reference plug velocity.
@@ -20,16 +20,27 @@ from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
 H = 0.005
 
 
-def profile(run, time=None):
-    snaps = [read_snapshot(f) for f in list_snapshots(run)]
-    s = snaps[-1] if time is None else min(snaps, key=lambda x: abs(x.time - time))
+def layers(s):
     kind, pos, vel = s.fields["kind"], s.fields["pos"], s.fields["vel"]
     dp = float(s.attributes["dp"])
     f = kind == 2
     layer = np.rint(pos[f, 2] / dp).astype(int)
     ks = np.unique(layer)
-    u = np.array([vel[f, 0][layer == k].mean() for k in ks])
-    return s.time, ks * dp - H, u
+    return ks * dp - H, np.array([vel[f, 0][layer == k].mean() for k in ks])
+
+
+def profile(run, time=None, since=None):
+    """Layer profile of the snapshot nearest `time` (default the last), or the mean of the
+    profiles of every snapshot with t >= since (the rows slide: an instantaneous profile carries
+    the lattice's phase, bench/results/bingham_poiseuille_study.md)."""
+    snaps = [read_snapshot(f) for f in list_snapshots(run)]
+    if since is not None:
+        sel = [s for s in snaps if s.time >= since - 1e-9]
+        ys, us = zip(*(layers(s) for s in sel))
+        return sel[-1].time, ys[0], np.mean(us, axis=0)
+    s = snaps[-1] if time is None else min(snaps, key=lambda x: abs(x.time - time))
+    y, u = layers(s)
+    return s.time, y, u
 
 
 def main():
@@ -37,6 +48,7 @@ def main():
     ap.add_argument("run")
     ap.add_argument("ref", nargs="?")
     ap.add_argument("--time", type=float, help="snapshot nearest this time (default: the last)")
+    ap.add_argument("--since", type=float, help="average the profiles of the snapshots from this time on")
     ap.add_argument("--tau-y", type=float, default=25.0)
     ap.add_argument("--mu", type=float, default=1.0)
     ap.add_argument("--g", type=float, default=10.0)
@@ -44,7 +56,7 @@ def main():
     G = 1000 * a.g
     y0 = a.tau_y / G
     up = G * (H - y0) ** 2 / (2 * a.mu)
-    t, y, u = profile(a.run, a.time)
+    t, y, u = profile(a.run, a.time, a.since)
     plug = np.abs(y) < 0.5 * y0
     uc = u[plug].mean()
     print(f"run {a.run}: t={t:.4f} s, plug velocity {uc * 1e3:.4f} mm/s, analytic {up * 1e3:.4f} mm/s "
@@ -60,7 +72,7 @@ def main():
     rms_an = np.sqrt(np.mean((u - ub) ** 2)) / up
     print(f"STUDY,{dp:.6g},{t:.4f},{100 * (uc / up - 1):.2f},{100 * (y0s / y0 - 1):.2f},{100 * rms_an:.2f},{fit.sum()}")
     if a.ref:
-        tr, yr, ur = profile(a.ref, a.time)
+        tr, yr, ur = profile(a.ref, a.time, a.since)
         if len(yr) != len(y) or np.max(np.abs(yr - y)) > 1e-9:
             sys.exit("runs have different layers")
         ucr = ur[plug].mean()

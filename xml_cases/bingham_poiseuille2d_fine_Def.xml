@@ -2,10 +2,12 @@
 <!-- Bingham plane Poiseuille flow at the resolution where SPH meets the analytic solution
      (PHYSICS.md section 4; the validation test BinghamPoiseuilleMatchesAnalyticPlug): the case of
      bingham_poiseuille2d_implicit_Def.xml (m = 100 s, implicit viscosity) with dp = H/40 =
-     0.125 mm, the kernel-corrected velocity gradient and the harmonic pair viscosity. Measured at
-     t = 0.06 s (bench/results/bingham_poiseuille_study.md): plug velocity +0.7 %, plug half-width
-     -1.5 %, RMS 0.7 % of the plug velocity; at dp = H/10 the half-width is far off (the yield
-     surface is smeared over the kernel), at H/20 -4 %. -->
+     0.125 mm, the kernel-corrected velocity gradient, the harmonic pair viscosity and the
+     first-moment correction of the laminar form (bench/results/bingham_poiseuille_study.md):
+     without it the sliding particle rows, displaced by ~5e-3 dp, swing the plug half-width
+     between -1.7 % and +1.2 % (-1.5 % at t = 0.06 s); with it, from t = 0.05 s on: plug velocity
+     +0.05 to +0.34 %, half-width +0.03 to +0.50 %, RMS 0.6-0.7 %. At dp = H/10 the half-width is
+     far off (the yield surface is smeared over the kernel), at H/20 -4 %. -->
 <case app="FiberSPH">
     <casedef>
         <constantsdef>
@@ -72,6 +74,7 @@
             <parameter key="DtFixed" value="0" />
             <parameter key="VelocityGradientCorrection" value="1" comment="fluid neighbours, kernel-gradient corrected" />
             <parameter key="NNViscosityMean" value="harmonic" comment="pair viscosity across the yield surface" />
+            <parameter key="NNViscousFirstMoment" value="1" comment="exact for linear fields on uneven rows" />
             <parameter key="TimeMax" value="0.06" units_comment="seconds" />
             <parameter key="TimeOut" value="0.01" units_comment="seconds" />
             <parameter key="PartsOutMax" value="1" />

@@ -87,6 +87,7 @@ struct Parameters {
   std::string nn_viscous_form = "laminar";  // laminar | stress (parameter NNViscousForm)
   int velocity_gradient_correction = 0;     // parameter VelocityGradientCorrection 0|1
   std::string nn_viscosity_mean = "harmonic";  // harmonic | arithmetic | geometric (parameter NNViscosityMean)
+  int nn_viscous_first_moment = 0;          // parameter NNViscousFirstMoment 0|1 (physics/first_moment.h)
   // Backward-Euler viscous term solved by preconditioned CG (parameters ViscoImplicit*, README).
   int visco_implicit = 0;                   // ViscoImplicit 0|1
   double visco_implicit_tol = 1e-6;         // ViscoImplicitTolerance: |r| / |v*| to reach

@@ -154,6 +154,8 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     if (v != "arithmetic" && v != "harmonic" && v != "geometric")
       x_.fail(n, "value", "NNViscosityMean = " + value + " is not known", "arithmetic, harmonic, geometric");
     p_.nn_viscosity_mean = v;
+  } else if (key == "NNViscousFirstMoment") {
+    p_.nn_viscous_first_moment = pick(0, 1, "0 (off), 1 (first-moment correction of the laminar form)");
   } else if (key == "VelocityGradientCorrection") {
     p_.velocity_gradient_correction = pick(0, 1, "0 (off), 1 (on)");
   } else if (key == "ViscoImplicit") {

@@ -23,6 +23,7 @@ template <class Real> struct PhaseTable {
   Real visco_bound_factor;
   int vgrad_correction;                  // 1: kernel-gradient corrected velocity gradient
   int pair_mean;                         // pair viscosity of the laminar form: kPairMean*
+  int first_moment;                      // 1: first-moment correction of the laminar form (physics/first_moment.h)
   int two_d;
 };
 

@@ -3,6 +3,7 @@
 // pointers, and every formula they apply lives in src_common/physics.
 #pragma once
 #include "neighbours/cell_grid.h"
+#include "physics/first_moment.h"
 #include "physics/integrators.h"
 #include "physics/interaction.h"
 #include "physics/orientation.h"
@@ -48,7 +49,10 @@ template <class Real, class Kernel, int Visco, int Ddt, bool Grad> struct Intera
     if constexpr (Grad) {
       if (fibre) a.vgrad[i] = g.result(nb.p.orient.two_d != 0);
     }
-    a.ace[i] = a.kind[i] == kKindFluid ? r.ace + nb.p.gravity : r.ace;
+    Vec3<Real> ace = a.kind[i] == kKindFluid ? r.ace + nb.p.gravity : r.ace;
+    if (nb.p.nn.first_moment)  // with implicit viscosity too: this pass then has no viscous term
+      ace += laminar_first_moment_acc<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
+    a.ace[i] = ace;
     a.arho[i] = r.arho;
     a.viscdt[i] = r.viscdt;
   }

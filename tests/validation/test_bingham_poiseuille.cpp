@@ -2,6 +2,7 @@
 // section 4), and against the regularised (Papanastasiou) 1-D solution of the same m.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -74,44 +75,14 @@ double plug_velocity(const std::map<long, double>& prof, double dp) {
 }
 }  // namespace
 
-// xml_cases/bingham_poiseuille2d_fine_Def.xml: implicit viscosity, m = 100 s, dp = H/40, the
-// corrected velocity gradient and the harmonic pair viscosity (bench/results/bingham_poiseuille_study.md:
-// with the arithmetic mean the plug is 24-45 % slow, and coarser resolutions smear the yield
-// surface: half-width -34 % at H/10, -4 % at H/20). About 7 minutes on one core.
-TEST(Validation, BinghamPoiseuilleMatchesAnalyticPlug) {
-  const test::CaseRun r = test::run_case("bingham_poiseuille2d_fine_Def.xml", {}, "bingham_poiseuille");
-  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
-  const Snapshot& s = r.snaps.back();
-  const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
-  const double up = bingham(0), y0 = kTauY / kG;
-  const Regularised reg(kM);
-  // Layer-averaged profile u(y), y from the channel centre.
-  std::map<long, std::pair<double, int>> layers;
-  double e2 = 0, e2reg = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < s.np; ++i) {
-    if (kind->get(i) != 2) continue;
-    const double y = pos->get(i, 2) - kH, u = vel->get(i, 0);
-    e2 += std::pow(u - bingham(y), 2);
-    e2reg += std::pow(u - reg.at(y), 2);
-    ++n;
-    auto& l = layers[std::lround(pos->get(i, 2) / r.setup.dp)];
-    l.first += u;
-    ++l.second;
-  }
-  // Plug velocity: the centre layers (|y| < y0 / 2).
-  double uc = 0;
-  int nc = 0;
-  // Plug edge: the sheared profile is u = a + b|y| + c y^2 (exact for Bingham); fit it on the layers
-  // between the plug and the wall, and find where du/d|y| = b + 2 c |y| vanishes.
+// Plug edge of a layer profile: the sheared profile is u = a + b|y| + c y^2 (exact for Bingham); fit
+// it on the layers between the plug and the wall, and find where du/d|y| = b + 2 c |y| vanishes.
+double plug_edge(const std::map<long, double>& prof, double dp) {
+  const double y0 = kTauY / kG;
   double S[3][3] = {}, R[3] = {};
-  for (const auto& [k, l] : layers) {
-    const double y = k * r.setup.dp - kH, a = std::abs(y), u = l.first / l.second;
-    if (a < 0.5 * y0) {
-      uc += u;
-      ++nc;
-    }
-    if (a > 1.3 * y0 && a < kH - 1.5 * r.setup.dp) {
+  for (const auto& [k, u] : prof) {
+    const double a = std::abs(k * dp - kH);
+    if (a > 1.3 * y0 && a < kH - 1.5 * dp) {
       const double f[3] = {1, a, a * a};
       for (int p = 0; p < 3; ++p) {
         R[p] += f[p] * u;
@@ -119,29 +90,67 @@ TEST(Validation, BinghamPoiseuilleMatchesAnalyticPlug) {
       }
     }
   }
-  uc /= nc;
-  // Solve the 3x3 normal equations (Cramer).
   auto det3 = [](double m[3][3]) {
     return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   };
   double coef[3];
-  for (int c = 0; c < 3; ++c) {
+  for (int c = 0; c < 3; ++c) {  // Cramer on the normal equations
     double m[3][3];
     for (int p = 0; p < 3; ++p)
       for (int q = 0; q < 3; ++q) m[p][q] = q == c ? R[p] : S[p][q];
     coef[c] = det3(m) / det3(S);
   }
-  const double y0_sph = -coef[1] / (2 * coef[2]);
-  const double rms = std::sqrt(e2 / n) / up, rms_reg = std::sqrt(e2reg / n) / up;
-  std::printf("bingham poiseuille t=%.3f s: plug velocity %.5f m/s (analytic %.5f, %+.2f %%), plug half-width %.4f mm "
-              "(analytic %.4f, %+.2f %%), RMS error %.2f %% of u_p against Bingham, %.2f %% against the regularised "
-              "1-D solution (m=%g s)\n",
-              s.time, uc, up, 100 * (uc / up - 1), 1e3 * y0_sph, 1e3 * y0, 100 * (y0_sph / y0 - 1), 100 * rms,
-              100 * rms_reg, kM);
-  EXPECT_NEAR(uc, up, 0.02 * up);
-  EXPECT_NEAR(y0_sph, y0, 0.02 * y0);
-  EXPECT_LT(rms, 0.02);
+  return -coef[1] / (2 * coef[2]);
+}
+
+// xml_cases/bingham_poiseuille2d_fine_Def.xml: implicit viscosity, m = 100 s, dp = H/40, the
+// corrected velocity gradient, the harmonic pair viscosity and NNViscousFirstMoment
+// (bench/results/bingham_poiseuille_study.md: with the arithmetic mean the plug is 24-45 % slow,
+// coarser resolutions smear the yield surface: half-width -34 % at H/10, -4 % at H/20). The velocity
+// is steady from t ~ 0.05 s, but the particle rows keep sliding; without the first-moment correction
+// the fitted half-width swings with their configuration (-1.7 % at 0.055 s, +1.2 % at 0.085 s), so
+// every profile of 0.06-0.12 s is checked, and their mean. Issue 7: plug velocity and half-width
+// within 1 %. ~5 min on one core.
+TEST(Validation, BinghamPoiseuilleMatchesAnalyticPlug) {
+  RunOverrides ov;
+  ov.tmax = 0.12;
+  ov.tout = 0.005;
+  const test::CaseRun r = test::run_case("bingham_poiseuille2d_fine_Def.xml", ov, "bingham_poiseuille");
+  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
+  const double dp = r.setup.dp, up = bingham(0), y0 = kTauY / kG;
+  std::map<long, double> mean;
+  int n = 0;
+  double edge_min = 1e30, edge_max = -1e30;
+  for (const Snapshot& s : r.snaps) {
+    if (s.time < 0.06 - 1e-6) continue;
+    const std::map<long, double> prof = layer_profile(s, dp);
+    for (const auto& [k, u] : prof) mean[k] += u;
+    const double e = plug_edge(prof, dp);
+    edge_min = std::min(edge_min, e);
+    edge_max = std::max(edge_max, e);
+    ++n;
+  }
+  ASSERT_GE(n, 12);
+  for (auto& [k, u] : mean) u /= n;
+  const Regularised reg(kM);
+  double e2 = 0, e2reg = 0;
+  for (const auto& [k, u] : mean) {
+    e2 += std::pow(u - bingham(k * dp - kH), 2);
+    e2reg += std::pow(u - reg.at(k * dp - kH), 2);
+  }
+  const double uc = plug_velocity(mean, dp), y0_sph = plug_edge(mean, dp);
+  const double rms = std::sqrt(e2 / mean.size()) / up, rms_reg = std::sqrt(e2reg / mean.size()) / up;
+  std::printf("bingham poiseuille, mean of %d profiles over t=0.06-%.3f s: plug velocity %.5f m/s (analytic %.5f, "
+              "%+.2f %%), plug half-width %.4f mm (analytic %.4f, %+.2f %%; single profiles %+.2f to %+.2f %%), RMS "
+              "error %.2f %% of u_p against Bingham, %.2f %% against the regularised 1-D solution (m=%g s)\n",
+              n, r.snaps.back().time, uc, up, 100 * (uc / up - 1), 1e3 * y0_sph, 1e3 * y0, 100 * (y0_sph / y0 - 1),
+              100 * (edge_min / y0 - 1), 100 * (edge_max / y0 - 1), 100 * rms, 100 * rms_reg, kM);
+  EXPECT_NEAR(uc, up, 0.01 * up);
+  EXPECT_NEAR(y0_sph, y0, 0.01 * y0);
+  EXPECT_LT(rms, 0.01);
+  EXPECT_GT(edge_min, 0.99 * y0);  // each profile, not only their mean
+  EXPECT_LT(edge_max, 1.01 * y0);
 }
 
 // Implicit viscosity at m = 100 s (xml_cases/bingham_poiseuille2d_implicit_Def.xml) against the
