@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The L-box at about 1 M particles on the GPU (issues 6, 7), across device calls of 10 minutes.
-#   bench/lbox_1m.sh start   probes the CG preconditioners for 100 steps at DP, picks the fastest
+#   bench/lbox_1m.sh start   probes the CG preconditioners PCS for 100 steps at DP, picks the fastest
 #                            (same tolerance, so the same answer; TOL2 if TOL's estimate is over
 #                            BUDGET s) and starts the whole run with nohup
 #   bench/lbox_1m.sh wait S  waits up to S seconds; once the run is done, measures it
@@ -26,11 +26,12 @@ start)
   best=""
   for tol in $TOL $TOL2; do
     best_ns=1e9
-    for pc in jacobi:2 chebyshev:2 chebyshev:4; do
+    for pc in ${PCS:-jacobi:2 chebyshev:2}; do
       f="$W/lbox_${pc/:/}_${tol}_Def.xml"
       sed -e "s#<parameter key=\"ViscoImplicitTolerance\" value=\"1e-4\"#<parameter key=\"ViscoImplicitPrecond\" value=\"${pc%:*}\" /><parameter key=\"ViscoImplicitPrecondDegree\" value=\"${pc#*:}\" /><parameter key=\"ViscoImplicitTolerance\" value=\"$tol\"#" \
         xml_cases/lbox/lbox_Def.xml > "$f"
       grep -q "ViscoImplicitPrecondDegree\" value=\"${pc#*:}\"" "$f" || { echo "sed did not match"; exit 1; }
+      [ "${PROBE:-1}" = 0 ] && { best="$f"; best_ns=untimed; best_est=0; break; }  # no probe: the first of PCS
       row=$(CASE="$f" BIN="$W/bin" ENGINE=$ENGINE W="$W/probe_${pc/:/}_$tol" DPS=$DP STEPS=100 bench/lbox_gpu_rate.sh | tail -1)
       echo "$pc tol $tol: $row" | tee -a "$W/probe.txt"
       ns=$(echo "$row" | cut -d, -f6); est=$(echo "$row" | cut -d, -f10)
@@ -49,10 +50,13 @@ wait)
   end=$(( $(date +%s) + ${2:-580} ))
   while [ ! -f "$W/finished" ] && [ "$(date +%s)" -lt "$end" ]; do sleep 5; done
   ls "$W/run" 2>/dev/null | tail -3
-  [ -f "$W/finished" ] || { echo "still running"; exit 0; }
   cd "$W/repo" && export LD_LIBRARY_PATH="$W/bin/lib"
   out=$(ls -d "$W"/run/*_dp"$DP")
   mkdir -p "${OUT:-$W/out}"
+  if [ ! -f "$W/finished" ]; then  # the front so far, in case this is the last call
+    echo "still running"; "$W/bin/fibersph-measure" front "$out" --out "${OUT:-$W/out}/front_partial.csv"
+    cp "$W/probe.txt" "${OUT:-$W/out}/" 2>/dev/null; exit 0
+  fi
   cp "$W/probe.txt" "$W/run.log" "$W/row.csv" "$out/run.json" "$W/chosen_Def.xml" "${OUT:-$W/out}/" 2>/dev/null
   "$W/bin/fibersph-measure" front "$out" --out "${OUT:-$W/out}/front.csv"
   "$W/bin/fibersph-measure" summary "$out" --time 0.6 --xmin 0.16 > "${OUT:-$W/out}/summary.txt" 2>&1

@@ -50,8 +50,10 @@ template <class Real, class Kernel, int Visco, int Ddt, bool Grad> struct Intera
       if (fibre) a.vgrad[i] = g.result(nb.p.orient.two_d != 0);
     }
     Vec3<Real> ace = a.kind[i] == kKindFluid ? r.ace + nb.p.gravity : r.ace;
+#ifndef __CUDACC__  // CPU only for now: make_gpu_engine refuses it (no device parity yet)
     if (nb.p.nn.first_moment)  // explicit also with implicit viscosity: the solve keeps a symmetric matrix
       ace += laminar_first_moment_acc<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
+#endif
     a.ace[i] = ace;
     a.arho[i] = r.arho;
     a.viscdt[i] = r.viscdt;
