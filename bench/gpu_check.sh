@@ -18,6 +18,10 @@ status=0
 : > "$OUT/parity.csv"
 for c in ${PARITY_CASES-xml_cases/*_Def.xml}; do
   name=$(basename "$c" _Def.xml)
+  if grep -q 'key="NNViscousFirstMoment" value="1"' "$c"; then  # CPU only for now: the rest of the case
+    sed 's#key="NNViscousFirstMoment" value="1"#key="NNViscousFirstMoment" value="0"#' "$c" > "$W/${name}_Def.xml"
+    c="$W/${name}_Def.xml"; echo "$name: parity without NNViscousFirstMoment (the GPU engine refuses it)"
+  fi
   for e in cpu gpu; do
     for p in single double; do
       $BIN/fibersph "$c" "$W/$name/${e}_$p" -$e --precision $p --max-steps "$STEPS" --tout 1e9 --quiet \
