@@ -20,7 +20,7 @@ for dp in ${DPS:-0.02}; do
       for want in "fluid=\"2\"" "duration=\"$lift\"" "z=\"$v\"" "value=\"$tmax\"" "\"StopKineticAfter\" value=\"$lift\"" "\"ViscoBoundFactor\" value=\"$f\""; do
         grep -qF "$want" <<< "$probe" || { echo "the case edit for $want did not match"; exit 1; }
       done
-      TAG="lift${v}_vbf$f" EDIT="$edit" DPS=$dp W="$W/lift${v}_vbf$f" bench/slump_study.sh > "$W/lift${v}_vbf${f}_dp$dp.out" 2>&1 &
+      TAG="lift${v}_vbf$f" CONFIG="bcc_lattice_lift${v}m/s_vbf$f" EDIT="$edit" DPS=$dp W="$W/lift${v}_vbf$f" bench/slump_study.sh > "$W/lift${v}_vbf${f}_dp$dp.out" 2>&1 &
     done
   done
 done

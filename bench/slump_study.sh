@@ -5,7 +5,8 @@
 # (bench/slump_spread.py). Prints CSV rows; appends them to $CSV with the date and machine.
 # TIMEOUT (seconds) bounds each run.
 #   ENGINE=gpu DPS="0.01 0.007" MS="100 1000" bench/slump_study.sh
-# EDIT (a sed expression) changes the case for a variant, TAG names it in the CSV.
+# EDIT (a sed expression) changes the case for a variant, TAG names it in the run folder, CONFIG
+# (default TAG) in the CSV's config column.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
@@ -17,7 +18,7 @@ THREADS=${THREADS:-2}
 mkdir -p "$W" "$(dirname "$CSV")"
 machine=$([ "$ENGINE" = gpu ] && nvidia-smi --query-gpu=name --format=csv,noheader | head -1 ||
           grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
-[ -f "$CSV" ] || echo "date,machine,$(python3 bench/slump_spread.py --header)" > "$CSV"
+[ -f "$CSV" ] || echo "date,machine,config,$(python3 bench/slump_spread.py --header)" > "$CSV"
 python3 bench/slump_spread.py --header
 status=0
 for m in ${MS:-1000}; do
@@ -29,7 +30,7 @@ for m in ${MS:-1000}; do
          --threads "$THREADS" --quiet > "$W/$name.log" 2>&1; then
       row=$(python3 bench/slump_spread.py "$W/$name" "$BIN/fibersph-measure" "$name") || { status=1; continue; }
       echo "$row"
-      echo "$(date -u +%F),$machine,$row" >> "$CSV"
+      echo "$(date -u +%F),$machine,${CONFIG:-${TAG:-case}},$row" >> "$CSV"
     else
       echo "$name failed:"; tail -3 "$W/$name.log"; status=1
     fi
