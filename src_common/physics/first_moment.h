@@ -15,6 +15,7 @@
 #include "particles/particle_view.h"
 #include "physics/sph_params.h"
 #include "physics/velocity_gradient.h"
+#include "physics/viscous_operator.h"
 
 namespace fsph {
 
@@ -30,8 +31,9 @@ FIBERSPH_INL Vec3<Real> laminar_first_moment(unsigned i, const ParticleView<Real
     const Real r2 = Real(r2d);
     const Real mj = fluid_j ? p.massfluid : p.massbound;
     const Real f = fluid_j ? Real(1) : p.nn.visco_bound_factor;
-    const Real c = mj * two_mu * f / (v.rho[i] * v.rho[j]) * k.fac(fsqrt(r2)) * r2 / (r2 + p.eta2);
-    m += (-c) * vcast<Real>(dxd);  // dxd = x_a - x_b
+    // The operator's pair term with a's viscosity on both sides, applied to x_b - x_a (dxd = x_a - x_b).
+    m += laminar_viscous_pair(Real(-1) * vcast<Real>(dxd), k.fac(fsqrt(r2)), r2, mj, two_mu * f / (v.rho[i] * v.rho[j]),
+                              p.eta2);
   });
   return m;
 }
@@ -41,7 +43,7 @@ template <class Real, class Kernel>
 FIBERSPH_INL Vec3<Real> laminar_first_moment_acc(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
                                                  const unsigned* cell_begin, const unsigned* cell_end,
                                                  const SphParams<Real>& p, const Kernel& k) {
-  if (v.kind[i] != kKindFluid || v.mk[i] >= unsigned(kMaxPhaseMk) || p.nn.phase_of_mk[v.mk[i]] < 0) return {0, 0, 0};
+  if (p.nn.phase_of(v.kind[i] == kKindFluid, v.mk[i]) < 0) return {0, 0, 0};
   const Mat3<Real> L = velocity_gradient<Real, Kernel>(i, v, g, cell_begin, cell_end, p, k, p.nn.vgrad_correction != 0,
                                                        p.nn.two_d != 0);
   const Vec3<Real> m = laminar_first_moment<Real, Kernel>(i, v, g, cell_begin, cell_end, p, k);

@@ -25,6 +25,8 @@ template <class Real> struct PhaseTable {
   int pair_mean;                         // pair viscosity of the laminar form: kPairMean*
   int first_moment;                      // 1: first-moment correction of the laminar form (physics/first_moment.h)
   int two_d;
+  // Phase of a particle: that of its mk for a fluid one, -1 for a wall or a Newtonian fluid.
+  FIBERSPH_INL int phase_of(bool fluid, unsigned mk) const { return fluid && mk < unsigned(kMaxPhaseMk) ? phase_of_mk[mk] : -1; }
 };
 
 // Closure template argument of the orientation bodies when the fibre mks of a run use

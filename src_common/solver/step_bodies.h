@@ -96,7 +96,7 @@ template <class Real, class Kernel, bool Stress> struct ViscosityBody {
   StateArrays<Real> a;
   Neighbours<Real, Kernel> nb;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const int ph = a.kind[i] == kKindFluid && a.mk[i] < kMaxPhaseMk ? nb.p.nn.phase_of_mk[a.mk[i]] : -1;
+    const int ph = nb.p.nn.phase_of(a.kind[i] == kKindFluid, a.mk[i]);
     if (ph < 0) {  // boundary (takes the viscosity of the fluid it faces) or a Newtonian fluid
       a.visc[i] = a.kind[i] == kKindFluid ? nb.p.visco * a.rho[i] : Real(0);
       a.nu[i] = a.kind[i] == kKindFluid ? nb.p.visco : Real(0);
