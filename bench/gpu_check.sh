@@ -6,7 +6,7 @@
 # with ViscoImplicit 1 (bingham_*_implicit) are the parity check of the implicit viscous solver.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-BIN=.devbin
+BIN=${BIN:-.devbin}  # a second build (e.g. a change to time against this one)
 export LD_LIBRARY_PATH="$PWD/$BIN/lib:${LD_LIBRARY_PATH:-}"
 OUT=${OUT:-/tmp/fsph_out}
 W=/tmp/fsph_work

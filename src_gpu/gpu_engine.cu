@@ -122,7 +122,6 @@ template <class Real> class GpuEngine final : public Engine {
     implicit_ = s.params.visco_implicit != 0;
     chebyshev_ = implicit_ && s.params.visco_implicit_precond == "chebyshev";
     if (implicit_) {
-      dsum_d_.resize(1);
       kv_av_.upload(std::vector<Vec3<Real>>(n, Vec3<Real>{0, 0, 0}));
     }
     if (fibres_) {  // runs with fibres only
@@ -137,6 +136,7 @@ template <class Real> class GpuEngine final : public Engine {
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
     pend_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
+    dsum_d_.resize(1);  // every run: the kinetic energy (StopKineticRatio, run.json) is a sum
     nfluid_ = s.count(kKindFluid);
     n_ = unsigned(n);
   }

@@ -28,6 +28,7 @@ struct Constants {
   double hdp = 0;  // > 0: h = hdp * dp (overrides coefh)
   double cflnumber = 0.2;
   AutoValue h, b, massbound, massfluid;
+  std::map<std::string, int> lines;  // element name -> its line, for refusals made after reading
 };
 
 // One movement of a motion chain (casedef/motion/objreal).
@@ -78,6 +79,7 @@ struct Parameters {
   double stop_kinetic_ratio = 0, stop_kinetic_after = 0;
   double rhop_out_min = 700, rhop_out_max = 1300;
   DomainBound posmin[3], posmax[3];
+  int domain_line = 0;  // <simulationdomain> (or the last DomainFixed*/IncZ parameter); 0 if neither
   bool periodic[3] = {false, false, false};
   double periodic_inc[3][3] = {};  // [axis][shifted component]; usually 0
   int shifting = 0;
@@ -143,6 +145,7 @@ struct CaseDef {
   Constants constants;
   int mk_boundcount = 240, mk_fluidcount = 10;
   double dp = 0;
+  int dp_line = 0;  // the definition element (0: dp given on the command line)
   Vec3d pointref{0, 0, 0}, pointmin{0, 0, 0}, pointmax{0, 0, 0};  // pointref absent: = pointmin (GenCase)
   bool two_d = false;  // pointmin.y == pointmax.y: particles lie in the x-z plane
   std::vector<DrawCommand> commands;

@@ -197,7 +197,7 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     }
   } else if (key == "IncZ") {  // deprecated: fraction added above the particles in z
     const double v = at_least(0, false);
-    if (v > 0) p_.posmax[2] = {DomainBound::Mode::default_percent, 100 * v}, resize_old_ = true;
+    if (v > 0) p_.posmax[2] = {DomainBound::Mode::default_percent, 100 * v}, resize_old_ = true, p_.domain_line = x_.line(n);
     warn(n, "parameter IncZ is deprecated; it is read as simulationdomain posmax z=\"default + " +
                 std::to_string(100 * v) + "%\"");
   } else if (key == "DomainFixed") {
@@ -214,11 +214,11 @@ void ParamReader::parameter(const pugi::xml_node& n) {
     if (parts.size() != 6) x_.fail(n, "value", "DomainFixed needs 6 values", "xmin:ymin:zmin:xmax:ymax:zmax");
     for (int k = 0; k < 6; ++k)
       (k < 3 ? p_.posmin[k] : p_.posmax[k - 3]) = {DomainBound::Mode::absolute, x_.to_num(n, "value", parts[k], key)};
-    resize_old_ = true;
+    resize_old_ = true, p_.domain_line = x_.line(n);
   } else if (key.size() == 15 && key.compare(0, 11, "DomainFixed") == 0 && key[11] >= 'X' && key[11] <= 'Z' &&
              (key.compare(12, 3, "min") == 0 || key.compare(12, 3, "max") == 0)) {
     (key[13] == 'i' ? p_.posmin : p_.posmax)[key[11] - 'X'] = {DomainBound::Mode::absolute, num()};
-    resize_old_ = true;
+    resize_old_ = true, p_.domain_line = x_.line(n);
   } else if (std::find_if(std::begin(kLater), std::end(kLater), [&](const char* k) { return key == k; }) !=
                  std::end(kLater)) {
     // read later from raw
@@ -239,6 +239,7 @@ void ParamReader::domain(const pugi::xml_node& sd) {
   if (domain_seen_) x_.fail(sd, "", "<simulationdomain> given twice", "one <simulationdomain>");
   domain_seen_ = true;
   domain_line_ = x_.line(sd);
+  p_.domain_line = domain_line_;
   for (auto n : x_.children(sd)) {
     const std::string name = n.name();
     if (name != "posmin" && name != "posmax") {

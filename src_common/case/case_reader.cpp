@@ -115,6 +115,7 @@ void Reader::constants(const pugi::xml_node& cd) {
   Constants& k = c_.constants;
   for (auto n : x_.children(cd)) {
     const std::string name = n.name();
+    k.lines[name] = x_.line(n);
     if (name == "lattice") {
       for (const char* a : {"bound", "fluid"}) {
         const int v = x_.integer_or(n, a, 1);
@@ -168,6 +169,7 @@ void Reader::geometry(const pugi::xml_node& g) {
   auto def = x_.required_child(g, "definition", "<definition dp=...> with <pointmin> and <pointmax>");
   if (!x_.has(def, "dp")) x_.fail(def, "dp", "missing required attribute", "a number > 0 (metres)");
   c_.dp = x_.num(def, "dp");
+  c_.dp_line = x_.line(def);
   if (!(c_.dp > 0)) x_.fail(def, "dp", "dp must be > 0", "a number > 0 (metres)");
   auto pmin = x_.required_child(def, "pointmin", "<pointmin x= y= z=/>");
   auto pmax = x_.required_child(def, "pointmax", "<pointmax x= y= z=/>");

@@ -145,14 +145,15 @@ class Painter {
       throw CaseError(c_.file, d.line, what, "", "drawing before any setmkfluid, setmkbound or setmkvoid",
                       "a setmk... command first");
   }
-  void select(int mk, bool fluid) {
+  void select(int mk, bool fluid, int line) {
     selected_ = true;
     fluid_ = fluid;
     auto key = std::make_pair(mk, fluid);
     auto it = codes_.find(key);
     if (it == codes_.end()) {
       if (table_.size() + 1 >= kTemp)
-        throw CaseError(c_.file, 0, "mainlist", "", "too many distinct mk numbers", "fewer than 65534");
+        throw CaseError(c_.file, line, fluid ? "setmkfluid" : "setmkbound", "mk", "too many distinct mk numbers",
+                        "fewer than 65534");
       table_.push_back(key);
       it = codes_.emplace(key, std::uint16_t(table_.size())).first;
     }
@@ -200,8 +201,8 @@ void Painter::command(const DrawCommand& d) {
     inv_ = inverse(M_);
   };
   switch (d.op) {
-    case Op::setmkfluid: return select(d.mk, true);
-    case Op::setmkbound: return select(d.mk, false);
+    case Op::setmkfluid: return select(d.mk, true, d.line);
+    case Op::setmkbound: return select(d.mk, false, d.line);
     case Op::setmkvoid: selected_ = true; cur_ = 0; return;
     case Op::setdrawmode: mode_ = d.mode; return;
     case Op::drawbox: need_mk(d, "drawbox"); return box(d);
@@ -377,7 +378,8 @@ void Painter::fillbox(const DrawCommand& d) {
 
 GeneratedParticles generate_particles(const CaseDef& c, double dp_override) {
   const double dp = dp_override > 0 ? dp_override : c.dp;
-  if (!(dp > 0)) throw CaseError(c.file, 0, "definition", "dp", "dp must be > 0", "a number > 0 (metres)");
+  const int dp_line = dp_override > 0 ? 0 : c.dp_line;  // 0: --dp on the command line
+  if (!(dp > 0)) throw CaseError(c.file, dp_line, "definition", "dp", "dp must be > 0", "a number > 0 (metres)");
   GeneratedParticles out;
 
   // First pass: where can particles be? The grid then covers only that part of the domain.
@@ -405,7 +407,7 @@ GeneratedParticles generate_particles(const CaseDef& c, double dp_override) {
     }
     g.n[a] = g.hi[a] - g.lo[a] + 1;
     if (double(total) * double(g.n[a]) > 4e9)
-      throw CaseError(c.file, 0, "definition", "dp",
+      throw CaseError(c.file, dp_line, "definition", "dp",
                       "the lattice needs more than 4e9 grid points at dp=" + std::to_string(dp),
                       "a larger dp or a smaller pointmin..pointmax box");
     total *= std::size_t(g.n[a]);

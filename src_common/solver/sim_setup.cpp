@@ -27,6 +27,11 @@ int param_line(const Parameters& p, const std::string& key) {
   return it == p.raw.end() ? 0 : it->second.second;
 }
 
+int constant_line(const Constants& k, const std::string& name) {  // 0: not in constantsdef (its default)
+  auto it = k.lines.find(name);
+  return it == k.lines.end() ? 0 : it->second;
+}
+
 double bound_value(const DomainBound& b, double def, double extent) {
   switch (b.mode) {
     case DomainBound::Mode::absolute: return b.value;
@@ -85,6 +90,7 @@ void setup_rheology(const CaseDef& c, SimSetup& s) {
     int line = 0;
     PhaseLawSetup l;
     l.mkfluid = ph.mkfluid;
+    l.line = ph.line;
     l.fibre_factor = fibre_factor(ph.mkfluid, line);
     l.k = ph.visco * ph.rhop * l.fibre_factor;
     l.n = ph.hbp_n;
@@ -104,6 +110,7 @@ void setup_rheology(const CaseDef& c, SimSetup& s) {
     int line = 0;
     PhaseLawSetup l;
     l.mkfluid = f.mkfluid;
+    l.line = f.line;
     l.fibre_factor = fibre_factor(f.mkfluid, line);
     l.k = p.visco * s.rho0 * l.fibre_factor;
     s.phases.push_back(l);
@@ -119,10 +126,11 @@ void setup_rheology(const CaseDef& c, SimSetup& s) {
                         "cannot be mixed with non-Newtonian phases", "a phase for every fluid mk, or ViscoTreatment 3");
     }
   if (s.phases.size() > std::size_t(kMaxPhases))
-    throw CaseError(c.file, 0, "nnphases", "", "more than " + std::to_string(kMaxPhases) + " fluid rheologies", "");
+    throw CaseError(c.file, s.phases[kMaxPhases].line, "phase", "", "more than " + std::to_string(kMaxPhases) + " fluid rheologies",
+                    "at most " + std::to_string(kMaxPhases) + " fluid mks with a phase or a fibres element");
   for (const auto& l : s.phases)
     if (l.mkfluid < 0 || l.mkfluid >= kMaxPhaseMk)
-      throw CaseError(c.file, 0, "phase", "mkfluid", "mkfluid " + std::to_string(l.mkfluid) + " is too large",
+      throw CaseError(c.file, l.line, "phase", "mkfluid", "mkfluid " + std::to_string(l.mkfluid) + " is out of range",
                       "0 .. " + std::to_string(kMaxPhaseMk - 1));
 }
 
@@ -462,7 +470,7 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
     s.b = k.b.automatic ? s.c0 * s.c0 * s.rho0 / s.gamma : k.b.value;
   }
   if (!(s.c0 > 0))
-    throw CaseError(c.file, 0, "speedsound", "value",
+    throw CaseError(c.file, constant_line(k, "speedsound"), "speedsound", "value",
                     "the speed of sound is zero (no gravity or no water depth): give it explicitly",
                     "value > 0 with auto=\"false\"");
   if (!k.h.automatic) s.h = k.h.value;
@@ -470,8 +478,9 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
   else s.h = k.coefh * std::sqrt(double(s.dim) * s.dp * s.dp);
   // Below h = dp the kernel sum over the lattice is off by more than 4 % (25 % at 0.7 dp) and below
   // dp/2 no neighbour is in reach: coefh 0.3 (2-D column) fell freely through the floor, "completed".
+  const char* h_from = !k.h.automatic ? "h" : (k.hdp > 0 ? "hdp" : "coefh");
   if (s.h < 0.999 * s.dp)
-    throw CaseError(c.file, 0, !k.h.automatic ? "h" : (k.hdp > 0 ? "hdp" : "coefh"), "value",
+    throw CaseError(c.file, constant_line(k, h_from), h_from, "value",
                     "h = " + num_text(s.h) + " m is below dp = " + num_text(s.dp) + " m: the kernel support 2h reaches only the " +
                         "nearest particles or none, so pressure cannot hold particles apart and they pass through walls",
                     "h >= dp: coefh >= " + num_text(std::ceil(1000 / std::sqrt(double(s.dim))) / 1000) +
@@ -533,12 +542,12 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
   }
   for (int a = 0; a < 3; ++a)
     if (!(s.domain.max[a] > s.domain.min[a]) && !(s.dim == 2 && a == 1))
-      throw CaseError(c.file, 0, "simulationdomain", "posmax", "the simulation domain is empty along axis " + std::string(1, "xyz"[a]), "posmax > posmin");
+      throw CaseError(c.file, p.domain_line, "simulationdomain", "posmax", "the simulation domain is empty along axis " + std::string(1, "xyz"[a]), "posmax > posmin");
   for (std::size_t i = 0; i < n; ++i) {
     const double x[3] = {s.pos[i].x, s.pos[i].y, s.pos[i].z};
     for (int a = 0; a < 3; ++a)
       if (x[a] < s.domain.min[a] || x[a] > s.domain.max[a])
-        throw CaseError(c.file, 0, "simulationdomain", "posmin/posmax",
+        throw CaseError(c.file, p.domain_line, "simulationdomain", "posmin/posmax",
                         "particles were generated outside the simulation domain", "a domain that contains every particle");
   }
   return s;

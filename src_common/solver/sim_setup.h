@@ -24,6 +24,7 @@ struct PhaseLawSetup {
   int mkfluid = 0;
   double k = 0, n = 1, tau_y = 0, m = 0, mu_max = 0;  // HbpLaw: consistency, index, yield stress, exponent, cap
   double fibre_factor = 1;                            // Ghanbari & Karihaloo factor already in k
+  int line = 0;                                       // the phase (or fibres) element, for refusals
 };
 
 // The fibre suspension of one fluid mk (execution/special/fibres): what the orientation needs.

@@ -120,6 +120,7 @@ void expect_refused(const std::string& label, const Edits& e, const std::vector<
   std::printf("[extremes] %s: refused: %s\n", label.c_str(), msg.c_str());
   ASSERT_FALSE(msg.empty()) << label << " was accepted";
   for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  EXPECT_EQ(msg.find("_Def.xml:0:"), std::string::npos) << "no line named: " << msg;
 }
 
 }  // namespace

@@ -86,6 +86,12 @@
                         <point x="0.15" y="0" z="0" />
                         <size x="0.01" y="0.1" z="0.3" />
                     </drawbox>
+                    <setmkbound mk="0" />
+                    <drawbox comment="the tank again, over the gate's edges: else the gate lifts the floor and side walls under it and leaves holes">
+                        <boxfill>bottom | front | back</boxfill>
+                        <point x="0" y="0" z="0" />
+                        <size x="0.4" y="0.1" z="0.3" />
+                    </drawbox>
                 </mainlist>
             </commands>
         </geometry>
