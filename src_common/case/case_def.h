@@ -68,6 +68,7 @@ struct Parameters {
   int visco_treatment = 1;   // 1 artificial, 2 laminar+SPS, 3 laminar
   double visco = 0.1;        // alpha (artificial) or kinematic viscosity (laminar)
   double visco_bound_factor = 1;
+  double visco_bound_slip_length = 0;  // ViscoBoundSlipLength (m, > 0): sets visco_bound_factor from dp (physics/wall_slip.h)
   int density_dt = 0;        // 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full
   double density_dt_value = 0.1;
   double coef_dt_min = 0.05;

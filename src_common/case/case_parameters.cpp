@@ -105,6 +105,7 @@ void ParamReader::parameter(const pugi::xml_node& n) {
   else if (key == "ViscoTreatment") p_.visco_treatment = pick(1, 3, "1 (artificial), 2 (laminar+SPS), 3 (laminar)");
   else if (key == "Visco") p_.visco = at_least(0, false);
   else if (key == "ViscoBoundFactor") p_.visco_bound_factor = at_least(0, false);
+  else if (key == "ViscoBoundSlipLength") p_.visco_bound_slip_length = at_least(0, false);
   else if (key == "DensityDT")
     p_.density_dt = pick(0, 3, "0 (none), 1 (Molteni), 2 (Fourtakas), 3 (Fourtakas full)");
   else if (key == "DensityDTvalue") p_.density_dt_value = at_least(0, false);
@@ -270,6 +271,11 @@ void ParamReader::finish(const pugi::xml_node& exec) {
                     "RhopOutMin (" + std::to_string(p_.rhop_out_min) + ") must be below RhopOutMax (" +
                         std::to_string(p_.rhop_out_max) + ")",
                     "RhopOutMin < RhopOutMax");
+  if (p_.visco_bound_slip_length > 0 && raw.count("ViscoBoundFactor"))
+    throw CaseError(x_.file(), line_of("ViscoBoundSlipLength"), "parameter", "key",
+                    "ViscoBoundSlipLength sets the wall factor from dp, so ViscoBoundFactor (line " +
+                        std::to_string(line_of("ViscoBoundFactor")) + ") cannot be given too",
+                    "one of ViscoBoundFactor and ViscoBoundSlipLength");
   if (resize_old_ && domain_set_)
     throw CaseError(x_.file(), domain_line_, "simulationdomain", "",
                     "<simulationdomain> cannot be combined with IncZ or DomainFixed*", "one of the two");

@@ -172,6 +172,10 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
                      {"phases", ph},
                      {"apparent_viscosity_seen_pa_s", {{"min", st.visc_max >= 0 ? st.visc_min : 0.0}, {"max", std::max(st.visc_max, 0.0)}}}};
   }
+  if (s.visco_kind != kViscoArtificial)  // the walls' share of the viscous stress (physics/wall_slip.h)
+    j["wall_viscosity"] = {{"visco_bound_factor", s.params.visco_bound_factor},
+                           {"slip_length_m", s.params.visco_bound_slip_length > 0
+                                                 ? nlohmann::json(s.params.visco_bound_slip_length) : nlohmann::json(nullptr)}};
   j["approximations"] = approx;
   if (s.has_fibres()) {
     nlohmann::json mks = nlohmann::json::array();

@@ -14,6 +14,7 @@
 #include "physics/orientation.h"
 #include "physics/rheology.h"
 #include "physics/sph_params.h"
+#include "physics/wall_slip.h"
 #include "particles/particle_view.h"
 
 namespace fsph {
@@ -498,6 +499,13 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
 
   if (k.rhopgradient == 2 || k.rhopgradient == 3) hydrostatic_densities(s, k.rhopgradient);
   setup_rheology(c, s);
+  if (p.visco_bound_slip_length > 0) {  // a Navier slip length, the same wall at every dp
+    if (s.visco_kind == kViscoArtificial)
+      throw CaseError(c.file, param_line(p, "ViscoBoundSlipLength"), "parameter", "value",
+                      "ViscoBoundSlipLength needs a physical viscosity, but ViscoTreatment is 1 (artificial)",
+                      "ViscoTreatment 3 (laminar) or nnphases, or ViscoBoundFactor instead");
+    s.params.visco_bound_factor = wall_factor_for_slip_length(s.dp, p.visco_bound_slip_length);
+  }
   setup_fibres(c, s);
   check_implicit(c, s);
   // The largest physical viscosity the run can see; DtIni and the automatic DtMin must not exceed

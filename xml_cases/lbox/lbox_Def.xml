@@ -11,7 +11,12 @@
        10 x 25 cm and 33 cm for 15 x 25 cm), and with 15 x 25 cm the front is near the 32 cm mark at 0.6 s;
      - gate lifted at 1 m/s, i.e. fully open after 0.1 s (lifted by hand, quickly; 0.5 and 2 m/s move
        the front at 0.6 s by -2.5 and +1.3 cm);
-     - wall slip: ViscoBoundFactor 0.1, i.e. the walls take a tenth of the no-slip viscous stress.
+     - wall slip: ViscoBoundFactor 0.1, i.e. the walls take a tenth of the no-slip viscous stress. For a
+       Newtonian fluid that is a slip length of about 10 dp, which changes with dp
+       (bench/results/wall_slip_study.md); for this gel sliding as a plug the wall stress is about the
+       factor times the yield stress at any dp, and a fixed slip length (ViscoBoundSlipLength 0.1035 m,
+       the same wall at dp 0.01) held the front back at coarse dp instead: 19.9 and 23.6 cm at dp 0.015
+       and 0.0125 against 26.9 and 27.3 (bench/results/lbox_resolution.md). So the factor stays.
        Carbopol-type gels slip strongly on smooth acrylic walls; with no-slip walls the yield stress on the
        two side walls nearly carries the column (2 x 0.25 m x 440 Pa = 220 N/m against 245 N/m of weight)
        and the gel hardly leaves the reservoir; with free slip (0) it reaches the end wall by 0.35 s;
@@ -31,11 +36,13 @@
      - fibre aspect ratio 50 (e.g. 25 mm x 0.5 mm synthetic fibres), C_I = 0.01 (a dilute suspension,
        nf = 0.5 % of r = 50: phi r = 0.25, the semi-dilute range where C_I ~ 0.01 is usual), IBOF
        closure, isotropic start (the gel was mixed).
-     Result at dp 0.01 (2026-12-13, 7.1 k particles, about 6 minutes on one core): the front peaks at
-     0.41 m/s and stands at 25.4 cm from 0.5 s on (0.003 m/s at 0.6 s); beyond the gate the side-wall
-     bands have a_yy 0.16 and a_xx 0.67 > centre 0.52, centre lambda_max 0.52. The experiment's
-     front is at 32 cm: with these assumptions the gel stops 6.6 cm short, and the front still moves with
-     dp (22.2, 23.5, 25.4 cm at dp 0.015, 0.0125, 0.01: bench/results/lbox_resolution.md).
+     Result at dp 0.01 (2026-12-14, 7.1 k particles, about 5 minutes on one core): the front peaks at
+     0.44 m/s and stands at 28.6 cm at 0.6 s (0.004 m/s); beyond the gate the 1 cm side-wall bands have
+     a_yy 0.12 and a_xx 0.70 > centre 0.56, centre lambda_max 0.56. The experiment's front is at 32 cm:
+     with these assumptions the gel stops 3.4 cm short (26.9, 27.3, 28.6 cm at dp 0.015, 0.0125, 0.01:
+     bench/results/lbox_resolution.md). Until 2026-12-14 the gate was drawn over the tank's floor and
+     side walls and lifted them with it (holes that held the gel back by 3-5 cm and, at 1 M particles,
+     let 6066 particles fall out); the tank is now drawn again after the gate.
      The study of reservoir, gate speed and wall slip (bench/results/lbox_param_study.md) was made at
      m = 1 s with the arithmetic pair viscosity and is out of date.
      TimeMax 0.65 s covers the 0.6 s of the paper's observation with a snapshot after it.

@@ -1,0 +1,71 @@
+// Navier slip at the walls (ViscoBoundSlipLength, physics/wall_slip.h): steady plane Poiseuille
+// flow between plates 1 mm apart (xml_cases/poiseuille2d_Def.xml, nu 1e-6, g 1e-4, dp 1e-5) with a
+// slip length b = 0.2 mm has u(z) = g/(2 nu) (z (L - z) + b L): the fitted slip length and the
+// centre velocity match it. Implicit viscosity reaches the steady state (2 s, 20 viscous times)
+// in about 900 steps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "extremes_run.h"
+
+using namespace fsph;
+
+namespace {
+
+const double kG = 1e-4, kNu = 1e-6, kL = 1e-3, kB = 2e-4;
+
+std::string slip_case(const std::string& wall) {
+  const std::string src = std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/poiseuille2d_Def.xml";
+  return test::edit(test::read_text(src),
+                    {{R"(<parameter key="ViscoBoundFactor" value="1" />)", wall},
+                     {R"(<parameter key="TimeMax" value="0.5")", R"(<parameter key="TimeMax" value="2")"},
+                     {R"(<parameter key="TimeOut" value="0.05")", R"(<parameter key="TimeOut" value="0.5")"},
+                     {R"(<parameter key="XPeriodicIncZ" value="0" />)",
+                      R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="ViscoImplicit" value="1" />)"}});
+}
+
+}  // namespace
+
+TEST(Validation, WallSlipLengthGivesNavierSlipPoiseuille) {
+  const std::string wall = "<parameter key=\"ViscoBoundSlipLength\" value=\"" + std::to_string(kB) + "\" />";
+  const test::ExtremeRun r = test::run_file(test::write_case(slip_case(wall), "wall_slip"), RunOverrides{});
+  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
+  const double dp = r.setup.dp;
+  EXPECT_NEAR(r.json.at("wall_viscosity").at("visco_bound_factor").get<double>(), 1.15 * dp / (1.15 * dp + kB), 1e-12);
+  EXPECT_DOUBLE_EQ(r.json.at("wall_viscosity").at("slip_length_m").get<double>(), kB);
+
+  // Layer means of u_x in the last snapshot; A from u + g/(2 nu) (z - L/2)^2 (the curvature is the body force's).
+  const Snapshot& s = r.snaps.back();
+  ASSERT_NEAR(s.time, 2.0, 0.01);
+  const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
+  std::map<long, std::pair<double, int>> layer;
+  for (std::size_t i = 0; i < s.np; ++i) {
+    if (kind->get(i) != 2) continue;
+    auto& l = layer[std::lround(pos->get(i, 2) / dp)];
+    l.first += vel->get(i, 0) + kG / (2 * kNu) * std::pow(pos->get(i, 2) - kL / 2, 2);
+    ++l.second;
+  }
+  double a = 0;
+  for (const auto& l : layer) a += l.second.first / l.second.second;
+  a /= double(layer.size());
+  const double u_wall = a - kG / (2 * kNu) * kL * kL / 4, b = u_wall / (kG * kL / (2 * kNu));
+  const double centre = kG / (2 * kNu) * (kL * kL / 4 + kB * kL);
+  std::printf("wall slip: dp %g, factor %.4f: slip length %.4e m (asked %.1e), centre %.5e m/s (Navier %.5e)\n", dp,
+              r.json.at("wall_viscosity").at("visco_bound_factor").get<double>(), b, kB, a, centre);
+  EXPECT_NEAR(b / kB, 1.0, 0.03);
+  EXPECT_NEAR(a / centre, 1.0, 0.015);  // b's error times b L / (L^2 / 4 + b L) = 0.44
+}
+
+TEST(Validation, WallSlipLengthRefusedWithFactorOrArtificialViscosity) {
+  const std::string both = "<parameter key=\"ViscoBoundSlipLength\" value=\"2e-4\" /><parameter key=\"ViscoBoundFactor\" value=\"0.5\" />";
+  const std::string m1 = test::refusal_of(test::write_case(slip_case(both), "wall_slip_both"), RunOverrides{});
+  EXPECT_NE(m1.find("cannot be given too"), std::string::npos) << m1;
+  const std::string art = test::edit(slip_case("<parameter key=\"ViscoBoundSlipLength\" value=\"2e-4\" />"),
+                                     {{R"(<parameter key="ViscoTreatment" value="3")", R"(<parameter key="ViscoTreatment" value="1")"},
+                                      {R"(<parameter key="ViscoImplicit" value="1" />)", ""}});
+  const std::string m2 = test::refusal_of(test::write_case(art, "wall_slip_art"), RunOverrides{});
+  EXPECT_NE(m2.find("needs a physical viscosity"), std::string::npos) << m2;
+}
