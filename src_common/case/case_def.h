@@ -146,7 +146,7 @@ struct CaseDef {
   Constants constants;
   int mk_boundcount = 240, mk_fluidcount = 10;
   double dp = 0;
-  int dp_line = 0;  // the definition element (0: dp given on the command line)
+  int dp_line = 0;  // the definition element
   Vec3d pointref{0, 0, 0}, pointmin{0, 0, 0}, pointmax{0, 0, 0};  // pointref absent: = pointmin (GenCase)
   bool two_d = false;  // pointmin.y == pointmax.y: particles lie in the x-z plane
   std::vector<DrawCommand> commands;
