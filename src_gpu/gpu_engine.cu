@@ -419,7 +419,7 @@ int gpu_device_count() {
 
 std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
   // Not compiled into the GPU kernels (step_bodies.h) until a device parity run is recorded.
-  if (setup.visco_kind == kViscoNnLaminar && setup.params.nn_viscous_first_moment != 0)
+  if (setup.first_moment_correction())
     throw RunError("NNViscousFirstMoment 1 runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
                    "run with -cpu or set NNViscousFirstMoment 0");
   if (gpu_device_count() == 0)

@@ -378,8 +378,7 @@ void Painter::fillbox(const DrawCommand& d) {
 
 GeneratedParticles generate_particles(const CaseDef& c, double dp_override) {
   const double dp = dp_override > 0 ? dp_override : c.dp;
-  const int dp_line = c.dp_line;  // also for --dp: the definition element holds the box the lattice fills
-  if (!(dp > 0)) throw CaseError(c.file, dp_line, "definition", "dp", "dp must be > 0", "a number > 0 (metres)");
+  if (!(dp > 0)) throw CaseError(c.file, c.dp_line, "definition", "dp", "dp must be > 0", "a number > 0 (metres)");
   GeneratedParticles out;
 
   // First pass: where can particles be? The grid then covers only that part of the domain.
@@ -407,7 +406,8 @@ GeneratedParticles generate_particles(const CaseDef& c, double dp_override) {
     }
     g.n[a] = g.hi[a] - g.lo[a] + 1;
     if (double(total) * double(g.n[a]) > 4e9)
-      throw CaseError(c.file, dp_line, "definition", "dp",
+      // c.dp_line also for --dp: the definition element holds the box the lattice fills
+      throw CaseError(c.file, c.dp_line, "definition", "dp",
                       "the lattice needs more than 4e9 grid points at dp=" + std::to_string(dp) +
                           (dp_override > 0 ? " (--dp on the command line)" : ""),
                       "a larger dp or a smaller pointmin..pointmax box");

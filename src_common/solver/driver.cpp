@@ -168,7 +168,7 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
     }
     j["rheology"] = {{"viscous_form", s.visco_kind == kViscoNnStress ? "stress" : "laminar"},
                      {"velocity_gradient_correction", s.params.velocity_gradient_correction != 0},
-                     {"first_moment_correction", s.visco_kind == kViscoNnLaminar && s.params.nn_viscous_first_moment != 0},
+                     {"first_moment_correction", s.first_moment_correction()},
                      {"phases", ph},
                      {"apparent_viscosity_seen_pa_s", {{"min", st.visc_max >= 0 ? st.visc_min : 0.0}, {"max", std::max(st.visc_max, 0.0)}}}};
   }

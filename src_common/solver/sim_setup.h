@@ -9,6 +9,7 @@
 #include "case/generated_particles.h"
 #include "core/sym_tensor.h"
 #include "physics/particle_checks.h"
+#include "physics/sph_params.h"
 
 namespace fsph {
 
@@ -52,6 +53,8 @@ struct SimSetup {
   int orient_closure = -1;         // the closure all fibre mks share, or -1 when they differ
   std::size_t orient_particles = 0;  // fluid particles that carry an orientation tensor
   bool has_fibres() const { return !fibres.empty(); }
+  // NNViscousFirstMoment applies to the laminar non-Newtonian form only (physics/first_moment.h).
+  bool first_moment_correction() const { return visco_kind == kViscoNnLaminar && params.nn_viscous_first_moment != 0; }
   DomainBox domain{};
   std::vector<MotionObject> motions;
   // Initial state, boundary particles first.

@@ -32,7 +32,7 @@ template <class Real> SphParams<Real> sph_params_from_setup(const SimSetup& s) {
                     : s.params.nn_viscosity_mean == "geometric" ? kPairMeanGeometric
                                                                 : kPairMeanArithmetic;
   p.nn.two_d = s.dim == 2;
-  p.nn.first_moment = s.visco_kind == kViscoNnLaminar ? s.params.nn_viscous_first_moment : 0;
+  p.nn.first_moment = s.first_moment_correction() ? 1 : 0;
   for (int m = 0; m < kMaxPhaseMk; ++m) p.orient.fibre_of_mk[m] = -1;
   for (std::size_t i = 0; i < s.fibres.size() && i < std::size_t(kMaxPhases); ++i) {
     const FibreSetup& f = s.fibres[i];

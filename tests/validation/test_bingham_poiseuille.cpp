@@ -8,9 +8,11 @@
 #include <map>
 #include <sstream>
 
+#include "layer_profile.h"
 #include "run_case.h"
 
 using namespace fsph;
+using fsph::test::layer_profile;
 
 namespace {
 // Case constants (xml_cases/bingham_poiseuille2d_*_Def.xml).
@@ -49,21 +51,6 @@ struct Regularised {
     return u[k] + (a - k) * (u[k + 1] - u[k]);
   }
 };
-
-// Layer-averaged u over the fluid, keyed by layer index z / dp.
-std::map<long, double> layer_profile(const Snapshot& s, double dp) {
-  const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
-  std::map<long, std::pair<double, int>> sum;
-  for (std::size_t i = 0; i < s.np; ++i) {
-    if (kind->get(i) != 2) continue;
-    auto& l = sum[std::lround(pos->get(i, 2) / dp)];
-    l.first += vel->get(i, 0);
-    ++l.second;
-  }
-  std::map<long, double> out;
-  for (const auto& [k, l] : sum) out[k] = l.first / l.second;
-  return out;
-}
 
 // Plug velocity: the mean of the centre layers (|y| < y0 / 2).
 double plug_velocity(const std::map<long, double>& prof, double dp) {

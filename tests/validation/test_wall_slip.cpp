@@ -10,6 +10,7 @@
 #include <map>
 
 #include "extremes_run.h"
+#include "layer_profile.h"
 
 using namespace fsph;
 
@@ -37,20 +38,13 @@ TEST(Validation, WallSlipLengthGivesNavierSlipPoiseuille) {
   EXPECT_NEAR(r.json.at("wall_viscosity").at("visco_bound_factor").get<double>(), 1.15 * dp / (1.15 * dp + kB), 1e-12);
   EXPECT_DOUBLE_EQ(r.json.at("wall_viscosity").at("slip_length_m").get<double>(), kB);
 
-  // Layer means of u_x in the last snapshot; A from u + g/(2 nu) (z - L/2)^2 (the curvature is the body force's).
+  // Layer means of u_x in the last snapshot, at z = k dp; A from u + g/(2 nu) (z - L/2)^2 (the curvature is the body force's).
   const Snapshot& s = r.snaps.back();
   ASSERT_NEAR(s.time, 2.0, 0.01);
-  const auto *pos = s.find("pos"), *vel = s.find("vel"), *kind = s.find("kind");
-  std::map<long, std::pair<double, int>> layer;
-  for (std::size_t i = 0; i < s.np; ++i) {
-    if (kind->get(i) != 2) continue;
-    auto& l = layer[std::lround(pos->get(i, 2) / dp)];
-    l.first += vel->get(i, 0) + kG / (2 * kNu) * std::pow(pos->get(i, 2) - kL / 2, 2);
-    ++l.second;
-  }
+  const std::map<long, double> prof = test::layer_profile(s, dp);
   double a = 0;
-  for (const auto& l : layer) a += l.second.first / l.second.second;
-  a /= double(layer.size());
+  for (const auto& [k, u] : prof) a += u + kG / (2 * kNu) * std::pow(k * dp - kL / 2, 2);
+  a /= double(prof.size());
   const double u_wall = a - kG / (2 * kNu) * kL * kL / 4, b = u_wall / (kG * kL / (2 * kNu));
   const double centre = kG / (2 * kNu) * (kL * kL / 4 + kB * kL);
   std::printf("wall slip: dp %g, factor %.4f: slip length %.4e m (asked %.1e), centre %.5e m/s (Navier %.5e)\n", dp,
