@@ -3,7 +3,8 @@
 # Runs the body-centred case with the mould lifted at each speed in SPEEDS (m/s; the case's is 0.3)
 # over the same 0.36 m, with the plate's and mould's wall viscosity factor in SLIPS (1 no-slip, 0
 # free slip), at each dp in DPS, all variants at once (THREADS each), through bench/slump_study.sh.
-# Rows go to $CSV (default bench/results/slump_study.csv), tagged lift<V>_vbf<F>.
+# Rows go to $CSV (default bench/results/slump_study.csv), tagged lift<V>_vbf<F>. REST (s, default 6):
+# the time after the lift that TimeMax leaves for coming to rest.
 #   ENGINE=cpu THREADS=2 DPS="0.02" SPEEDS="0.3 0.1 0.05" SLIPS="1 0" bench/slump_lift.sh
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -13,8 +14,8 @@ for dp in ${DPS:-0.02}; do
   for v in ${SPEEDS:-0.3 0.1 0.05}; do
     for f in ${SLIPS:-1}; do
       lift=$(python3 -c "print(f'{0.36 / $v:g}')")
-      # TimeMax: the lift plus 6 s to come to rest; no stop test before the mould is clear.
-      tmax=$(python3 -c "print(f'{0.05 + 0.36 / $v + 6:g}')")
+      # TimeMax: the lift plus REST s to come to rest; no stop test before the mould is clear.
+      tmax=$(python3 -c "print(f'{0.05 + 0.36 / $v + ${REST:-6}:g}')")
       edit="s|<lattice bound=\"1\" fluid=\"1\" />|<lattice bound=\"1\" fluid=\"2\" />|;s|<mvrect id=\"2\" duration=\"1.2\">|<mvrect id=\"2\" duration=\"$lift\">|;s|<vel x=\"0\" y=\"0\" z=\"0.3\" />|<vel x=\"0\" y=\"0\" z=\"$v\" />|;s|<parameter key=\"TimeMax\" value=\"6.0\"|<parameter key=\"TimeMax\" value=\"$tmax\"|;s|<parameter key=\"StopKineticAfter\" value=\"0.5\"|<parameter key=\"StopKineticAfter\" value=\"$lift\"|;s|<parameter key=\"ViscoBoundFactor\" value=\"1\"|<parameter key=\"ViscoBoundFactor\" value=\"$f\"|"
       probe=$(sed -e "$edit" xml_cases/slump3d_Def.xml)
       for want in "fluid=\"2\"" "duration=\"$lift\"" "z=\"$v\"" "value=\"$tmax\"" "\"StopKineticAfter\" value=\"$lift\"" "\"ViscoBoundFactor\" value=\"$f\""; do
