@@ -4,9 +4,10 @@
 # here with bench/prepare_device.sh). Prints a short table (CSV copies in $OUT; run logs in
 # /tmp/fsph_work). PARITY_CASES="", PROFILE_DP="", IMPLICIT_DPS="", LBOX_DP="" or FORMS="" skip those parts. The cases
 # with ViscoImplicit 1 (bingham_*_implicit) are the parity check of the implicit viscous solver.
+# BIN=DIR runs other binaries (e.g. a baseline build, for timings on the same card).
 set -uo pipefail
 cd "$(dirname "$0")/.."
-BIN=.devbin
+BIN=${BIN:-.devbin}
 export LD_LIBRARY_PATH="$PWD/$BIN/lib:${LD_LIBRARY_PATH:-}"
 OUT=${OUT:-/tmp/fsph_out}
 W=/tmp/fsph_work

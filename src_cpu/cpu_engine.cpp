@@ -41,12 +41,8 @@ template <class Real> class CpuEngine final : public Engine {
     grid_ = make_cell_grid(s.domain, s.h, s.dim);
     const std::size_t n = s.pos.size();
     pos_ = s.pos;
-    vel_.resize(n);
-    rho_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      vel_[i] = vcast<Real>(s.vel[i]);
-      rho_[i] = Real(s.rho[i]);
-    }
+    velrho_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) velrho_[i] = {vcast<Real>(s.vel[i]), Real(s.rho[i])};
     kind_ = s.kind;
     mk_ = s.mk;
     idp_ = s.idp;
@@ -55,8 +51,12 @@ template <class Real> class CpuEngine final : public Engine {
       velpre_.resize(n);
       rhopre_.resize(n);
     } else {
-      velm1_ = vel_;
-      rhom1_ = rho_;
+      velm1_.resize(n);
+      rhom1_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        velm1_[i] = velrho_[i].vel;
+        rhom1_[i] = velrho_[i].rho;
+      }
     }
     nn_ = s.visco_kind == kViscoNnLaminar || s.visco_kind == kViscoNnStress;
     stress_ = s.visco_kind == kViscoNnStress;
@@ -99,7 +99,7 @@ template <class Real> class CpuEngine final : public Engine {
   double bytes_per_particle() const override {
     const double n = double(std::max<std::size_t>(1, pos_.size()));
     double b = 0;
-    b += bytes(pos_) + bytes(vel_) + bytes(rho_) + bytes(press_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
+    b += bytes(pos_) + bytes(velrho_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
     b += bytes(velm1_) + bytes(rhom1_) + bytes(velpre_) + bytes(rhopre_);
     b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(key_) + bytes(perm_);
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
@@ -111,14 +111,14 @@ template <class Real> class CpuEngine final : public Engine {
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
   Snapshot snapshot(double t, std::uint64_t step) const override {
-    return build_snapshot(t, step, pos_.size(), pos_.data(), vel_.data(), rho_.data(), mk_.data(), kind_.data(),
+    return build_snapshot(t, step, pos_.size(), pos_.data(), velrho_.data(), mk_.data(), kind_.data(),
                           idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr,
                           fibres_ ? orient_.data() : nullptr, stepper_.params().orient.fibre_of_mk);
   }
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
-    return {unsigned(pos_.size()), ptr(pos_), ptr(vel_), ptr(rho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
+    return {unsigned(pos_.size()), ptr(pos_), ptr(velrho_), ptr(kind_), ptr(mk_), ptr(idp_),
             ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
             ptr(viscdt_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
             ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_), ptr(pc_)};
@@ -190,8 +190,7 @@ template <class Real> class CpuEngine final : public Engine {
     for (std::size_t i = 0; i < n; ++i) perm_[cell_end_[key_[i]]++] = unsigned(i);
     perm_.resize(nkeep);
     gather(pos_, perm_, tmp_pos_);
-    gather(vel_, perm_, tmp_vel_);
-    gather(rho_, perm_, tmp_real_);
+    gather(velrho_, perm_, tmp_velrho_);
     gather(kind_, perm_, tmp_u8_);
     gather(mk_, perm_, tmp_u16_);
     gather(idp_, perm_, tmp_u32_);
@@ -217,7 +216,6 @@ template <class Real> class CpuEngine final : public Engine {
   }
   void resize_rates(std::size_t n) {
     if (sizeof(Real) == sizeof(float)) pc_.resize(n);  // rebuilt after every sort
-    press_.resize(n);
     ace_.resize(n);
     arho_.resize(n);
     viscdt_.resize(n);
@@ -251,14 +249,15 @@ template <class Real> class CpuEngine final : public Engine {
   bool nn_ = false, stress_ = false, shifting_ = false, fibres_ = false, implicit_ = false, chebyshev_ = false;
   std::uint64_t excluded_[4] = {};
   std::vector<Vec3d> pos_, tmp_pos_;
+  std::vector<VelRho<Real>> velrho_, tmp_velrho_;
   std::vector<CellPos> pc_;
   std::vector<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_, kv_av_;
   std::vector<Real> kv_dinv_;
   std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
   std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;
-  std::vector<Vec3<Real>> vel_, velm1_, velpre_, ace_, tmp_vel_, gradc_;
-  std::vector<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
+  std::vector<Vec3<Real>> velm1_, velpre_, ace_, tmp_vel_, gradc_;
+  std::vector<Real> rhom1_, rhopre_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
   std::vector<std::uint8_t> kind_, excl_, tmp_u8_;
   std::vector<std::uint16_t> mk_, tmp_u16_;
   std::vector<std::uint32_t> idp_, tmp_u32_;

@@ -8,6 +8,7 @@
 #include <cuda/functional>
 #include <cuda/std/functional>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 
@@ -95,15 +96,16 @@ template <class Real> class GpuEngine final : public Engine {
               std::to_string(prop.major) + std::to_string(prop.minor);
     grid_ = make_cell_grid(s.domain, s.h, s.dim);
     const std::size_t n = s.pos.size();
+    std::vector<VelRho<Real>> velrho(n);
     std::vector<Vec3<Real>> vel(n);
     std::vector<Real> rho(n);
     for (std::size_t i = 0; i < n; ++i) {
       vel[i] = vcast<Real>(s.vel[i]);
       rho[i] = Real(s.rho[i]);
+      velrho[i] = {vel[i], rho[i]};
     }
     pos_.upload(s.pos);
-    vel_.upload(vel);
-    rho_.upload(rho);
+    velrho_.upload(velrho);
     kind_.upload(s.kind);
     mk_.upload(s.mk);
     idp_.upload(s.idp);
@@ -161,7 +163,7 @@ template <class Real> class GpuEngine final : public Engine {
     return c;
   }
   double bytes_per_particle() const override {
-    double b = pos_.bytes() + vel_.bytes() + rho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
+    double b = pos_.bytes() + velrho_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
                excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pc_.bytes() + velpre_.bytes() + rhopre_.bytes() +
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + key_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
@@ -173,22 +175,21 @@ template <class Real> class GpuEngine final : public Engine {
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     const auto pos = pos_.download();
-    const auto vel = vel_.download();
-    const auto rho = rho_.download();
+    const auto velrho = velrho_.download();
     const auto mk = mk_.download();
     const auto kind = kind_.download();
     const auto idp = idp_.download();
     const auto excl = excl_.download();
     const auto visc = visc_.download();
     const auto orient = orient_.download();
-    return build_snapshot(t, step, n_, pos.data(), vel.data(), rho.data(), mk.data(), kind.data(), idp.data(),
+    return build_snapshot(t, step, n_, pos.data(), velrho.data(), mk.data(), kind.data(), idp.data(),
                           excl.data(), stepper_.params().eos, nn_ ? visc.data() : nullptr,
                           fibres_ ? orient.data() : nullptr, stepper_.params().orient.fibre_of_mk);
   }
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
-    return {n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
+    return {n_, pos_.data(), velrho_.data(), kind_.data(), mk_.data(), idp_.data(),
             excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
             arho_.data(), viscdt_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
             orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), pc_.data()};
@@ -264,8 +265,7 @@ template <class Real> class GpuEngine final : public Engine {
     const unsigned nkeep = n - removed;
     const unsigned* perm = perm_.data();
     gather(pos_, perm, nkeep);
-    gather(vel_, perm, nkeep);
-    gather(rho_, perm, nkeep);
+    gather(velrho_, perm, nkeep);
     gather(kind_, perm, nkeep);
     gather(mk_, perm, nkeep);
     gather(idp_, perm, nkeep);
@@ -314,7 +314,8 @@ template <class Real> class GpuEngine final : public Engine {
   static std::size_t align_up(std::size_t b) { return (b + 255) / 256 * 256; }
   // Scratch for n particles: at least `bytes`, and room for the largest gathered array.
   void reserve_scratch(std::size_t bytes, unsigned n) {
-    const std::size_t elem = std::max(sizeof(Vec3d), fibres_ ? sizeof(Sym3<Real>) : std::size_t(0));
+    const std::size_t elem =
+        std::max({sizeof(Vec3d), sizeof(VelRho<Real>), fibres_ ? sizeof(Sym3<Real>) : std::size_t(0)});
     const std::size_t need = std::max(bytes, elem * n);
     if (need > scratch_.size()) scratch_.reset(need);
   }
@@ -350,7 +351,6 @@ template <class Real> class GpuEngine final : public Engine {
   }
   void resize_rates(std::size_t n) {
     if (sizeof(Real) == sizeof(float)) pc_.resize(n);
-    press_.resize(n);
     ace_.resize(n);
     arho_.resize(n);
     viscdt_.resize(n);
@@ -389,8 +389,9 @@ template <class Real> class GpuEngine final : public Engine {
   mutable bool pending_valid_ = true;
   DeviceBuffer<Vec3d> pos_;
   DeviceBuffer<CellPos> pc_;  // single precision: rebuilt after every sort
-  DeviceBuffer<Vec3<Real>> vel_, velm1_, velpre_, ace_, gradc_;
-  DeviceBuffer<Real> rho_, rhom1_, rhopre_, press_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
+  DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
+  DeviceBuffer<Vec3<Real>> velm1_, velpre_, ace_, gradc_;
+  DeviceBuffer<Real> rhom1_, rhopre_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

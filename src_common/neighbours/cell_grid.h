@@ -31,11 +31,12 @@ struct CellGrid {
   FIBERSPH_INL unsigned cell_of(const Vec3d& p) const { return index(coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)); }
   FIBERSPH_INL int span(int a) const { return n[a] == 1 ? 0 : reach; }  // cells scanned each side
   FIBERSPH_INL double cell_size(int a) const { return inv_size[a] > 0 ? 1.0 / inv_size[a] : 0.0; }
-  // p relative to the origin of its cell (clamped to the grid like coord()), and the cell.
-  FIBERSPH_INL CellPos cell_pos(const Vec3d& p) const {
+  // p relative to the origin of its cell (clamped to the grid like coord()), the cell and the
+  // particle's kind (ncells() <= kMaxCells: make_cell_grid refuses larger grids).
+  FIBERSPH_INL CellPos cell_pos(const Vec3d& p, std::uint8_t kind = 0) const {
     const int c[3] = {coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)};
     return {float(p.x - (origin[0] + c[0] * cell_size(0))), float(p.y - (origin[1] + c[1] * cell_size(1))),
-            float(p.z - (origin[2] + c[2] * cell_size(2))), index(c[0], c[1], c[2])};
+            float(p.z - (origin[2] + c[2] * cell_size(2))), index(c[0], c[1], c[2]) | unsigned(kind) << kCellBits};
   }
 };
 
@@ -96,23 +97,23 @@ FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell
 // axis, where c_i - c_j is the cell offset the loop is at (the image's, across a period), so no
 // absolute coordinate enters and the error stays ~1e-7 of the cell size anywhere in the domain.
 // Along x the offset comes from the neighbour's cell index (a row of cells is one range).
-// Only pairs within r2 < support2 (j != i) reach f. They are first collected per row of cells
+// Only pairs within r2 < support2 (j != i) reach f; f may read pc[j] again (the kind in its cell
+// word, ParticleView::kind_nb): the compiler reuses the load the distance made. They are first collected per row of cells
 // and then handed to f in order: on the GPU the threads of a warp then run f together on real
 // neighbours, instead of each idling through the 3/4 of candidates outside the support.
 template <class F>
 FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                          const CellPos* pc, unsigned i, float support2, F&& f) {
   const CellPos pi = pc[i];
-  const unsigned nxy = unsigned(g.n[0]) * unsigned(g.n[1]);
-  const int c0[3] = {int(pi.cell % unsigned(g.n[0])), int((pi.cell / unsigned(g.n[0])) % unsigned(g.n[1])),
-                     int(pi.cell / nxy)};
+  const unsigned ci = pi.cell(), nxy = unsigned(g.n[0]) * unsigned(g.n[1]);
+  const int c0[3] = {int(ci % unsigned(g.n[0])), int((ci / unsigned(g.n[0])) % unsigned(g.n[1])), int(ci / nxy)};
   const float sx = float(g.cell_size(0)), sy = float(g.cell_size(1)), sz = float(g.cell_size(2));
   constexpr int kBuf = 32;
   unsigned buf[kBuf];
   int nbuf = 0;
   float oy = 0, oz = 0;
   const auto dist = [&](const CellPos& pj, unsigned base) {
-    return Vec3<float>{pi.x - pj.x + float(int(base - pj.cell)) * sx, oy - pj.y, oz - pj.z};
+    return Vec3<float>{pi.x - pj.x + float(int(base - pj.cell())) * sx, oy - pj.y, oz - pj.z};
   };
   const auto flush = [&](unsigned base) {
     for (int k = 0; k < nbuf; ++k) {

@@ -3,6 +3,10 @@
 // Real (float or double) is the precision of everything else. Single-precision runs also keep
 // each particle's position relative to its cell (CellPos, rebuilt at every sort), so that the
 // neighbour loops compute distances in float without losing accuracy far from the origin.
+// What a neighbour loop reads per neighbour is packed into as few aligned words as possible:
+// velocity and density share one VelRho (16 bytes in float), and in single precision the kind
+// rides in the top bits of the CellPos cell word, so a neighbour costs two 16-byte loads. The
+// pressure is not stored: it follows from the density by the equation of state (physics/eos.h).
 #pragma once
 #include <cstdint>
 
@@ -10,26 +14,46 @@
 
 namespace fsph {
 
-// Position relative to the origin of the particle's cell, and that cell's index: 16 bytes, one
-// vector load per neighbour candidate.
+enum ParticleKindCode : std::uint8_t { kKindFixedBound = 0, kKindMovingBound = 1, kKindFluid = 2 };
+
+// Velocity and density of one particle: 16 bytes in float (one vector load), 32 in double (two).
+template <class Real> struct alignas(16) VelRho {
+  Vec3<Real> vel;
+  Real rho;
+};
+static_assert(sizeof(VelRho<float>) == 16 && sizeof(VelRho<double>) == 32, "VelRho must be 4 packed Reals");
+
+// The cell word of CellPos: the cell index in the low kCellBits bits, the particle's kind above.
+constexpr unsigned kCellBits = 30;
+constexpr unsigned kCellMask = (1u << kCellBits) - 1;
+constexpr double kMaxCells = double(1u << kCellBits);  // cell indices must fit below the kind bits
+
+// Position relative to the origin of the particle's cell, that cell's index and the particle's
+// kind: 16 bytes, one vector load per neighbour candidate.
 struct alignas(16) CellPos {
   float x, y, z;
-  unsigned cell;
+  unsigned ck;  // cell | kind << kCellBits
+  FIBERSPH_INL unsigned cell() const { return ck & kCellMask; }
+  FIBERSPH_INL std::uint8_t kind() const { return std::uint8_t(ck >> kCellBits); }
 };
-
-enum ParticleKindCode : std::uint8_t { kKindFixedBound = 0, kKindMovingBound = 1, kKindFluid = 2 };
 
 template <class Real> struct ParticleView {
   unsigned n;
   const Vec3d* pos;
-  const Vec3<Real>* vel;
-  const Real* rho;
-  const Real* press;
+  const VelRho<Real>* velrho;
   const std::uint8_t* kind;
   const std::uint16_t* mk;
   const Real* visc;  // apparent dynamic viscosity (non-Newtonian runs), else null
   const Real* tau;   // deviatoric stress, 6 per particle: xx yy zz xy xz yz (stress form), else null
   const CellPos* pc = nullptr;  // single precision: positions at the last sort, relative to their cells
+
+  // Kind of neighbour j inside a neighbour loop: single precision takes it from the cell word
+  // of pc[j], the word the loop has just loaded for the distance (no load of its own).
+  FIBERSPH_INL std::uint8_t kind_nb(unsigned j) const {
+    if constexpr (sizeof(Real) == sizeof(float)) return pc[j].kind();
+    else return kind[j];
+  }
+  FIBERSPH_INL bool fluid_nb(unsigned j) const { return kind_nb(j) == kKindFluid; }
 };
 
 // Rates an interaction pass produces per particle.

@@ -27,7 +27,7 @@ FIBERSPH_INL Real viscous_operator_diagonal(unsigned i, const ParticleView<Real>
   if (v.kind[i] != kKindFluid) return d;
   const Vec3<Real> e{1, 0, 0};
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto&, auto r2d) {
-    const bool fluid_j = v.kind[j] == kKindFluid;
+    const bool fluid_j = v.fluid_nb(j);
     const Real r2 = Real(r2d);
     const Real fac = k.fac(fsqrt(r2));
     const Real mj = fluid_j ? p.massfluid : p.massbound;
@@ -38,9 +38,9 @@ FIBERSPH_INL Real viscous_operator_diagonal(unsigned i, const ParticleView<Real>
 
 // (M u)_a = u_a - theta A(u)_a for a fluid particle, 0 for a wall particle. u holds every
 // particle: the velocities themselves (walls at their velocity) for a residual, or a Krylov
-// vector with zero wall entries for the fluid block alone.
-template <class Real, class Kernel, int Visco>
-FIBERSPH_INL Vec3<Real> implicit_matrix_apply(unsigned i, const ParticleView<Real>& v, const Vec3<Real>* u,
+// vector with zero wall entries for the fluid block alone (Field: viscous_operator's u).
+template <class Real, class Kernel, int Visco, class Field>
+FIBERSPH_INL Vec3<Real> implicit_matrix_apply(unsigned i, const ParticleView<Real>& v, const Field& u,
                                              const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                              const SphParams<Real>& p, const Kernel& k, Real theta) {
   if (v.kind[i] != kKindFluid) return Vec3<Real>{0, 0, 0};

@@ -12,6 +12,8 @@
 //   Density diffusion D_a = 2 delta h c0 sum_b psi_ab r_ab.gradW_ab / (r_ab^2 + eta^2) V_b with
 //     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
 //     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
+// Pressures come from the densities by the Tait equation (eos.h), per particle and per pair:
+// the neighbour's velocity and density are one VelRho load, its kind rides with its position.
 // Boundary particles (DBC) only integrate continuity, from fluid neighbours.
 // With Grad (runs with fibres) and a non-null grad, the same loop also sums the velocity
 // gradient of particle a (velocity_gradient.h).
@@ -37,30 +39,32 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
                                                         const unsigned* cell_begin, const unsigned* cell_end,
                                                         const SphParams<Real>& p, const Kernel& k,
                                                         VelGradSums<Real>* grad = nullptr) {
-  const Vec3<Real> vi = v.vel[i];
-  const Real rhoi = v.rho[i], pri = v.press[i];
+  const VelRho<Real> qi = v.velrho[i];
+  const Vec3<Real> vi = qi.vel;
+  const Real rhoi = qi.rho, pri = p.eos.pressure(rhoi);
   const bool fluid_i = v.kind[i] == kKindFluid;
   Vec3<Real> ace{0, 0, 0};
   Real arho = 0, ddt = 0, viscdt = 0;
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
-    const bool fluid_j = v.kind[j] == kKindFluid;
+    const bool fluid_j = v.fluid_nb(j);
     if (!fluid_i && !fluid_j) return;  // boundary-boundary pairs do not interact
+    const VelRho<Real> qj = v.velrho[j];  // with pc[j] (kind, distance): all this pair loads
     const Real r2 = Real(r2d);
     const Vec3<Real> dx = vcast<Real>(dxd);
     const Real fac = k.fac(fsqrt(r2));
     const Real mj = fluid_j ? p.massfluid : p.massbound;
-    const Vec3<Real> dv = vi - v.vel[j];
+    const Vec3<Real> dv = vi - qj.vel;
     const Real dvdx = dot(dv, dx);
-    const Real rhoj = v.rho[j];
+    const Real rhoj = qj.rho;
     if constexpr (Grad) {
-      if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, v.vel[j] - vi, fac * dx, dx);
+      if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, qj.vel - vi, fac * dx, dx);
     }
     arho += mj * fac * dvdx;
     const Real dot_rr2 = dvdx / (r2 + p.eta2);
     viscdt = fmax2(viscdt, fabsr(p.h * dot_rr2));
     if (!fluid_i) return;
     // Pressure.
-    const Real prs = (pri + v.press[j]) / (rhoi * rhoj);
+    const Real prs = (pri + p.eos.pressure(rhoj)) / (rhoi * rhoj);
     Real f = -mj * prs * fac;  // acceleration = f * r_ab
     // Viscosity.
     if constexpr (Visco == kViscoArtificial) {
@@ -72,7 +76,8 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       ace += f * dx;
     } else if constexpr (Visco == kViscoLaminar || Visco == kViscoNnLaminar) {
       ace += f * dx;
-      ace += laminar_viscous_pair(dv, fac, r2, mj, laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j), p.eta2);
+      ace += laminar_viscous_pair(dv, fac, r2, mj, laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j, rhoi, rhoj),
+                                 p.eta2);
     } else if constexpr (Visco == kViscoNone) {  // implicit viscosity: solved after the update
       ace += f * dx;
     } else {  // kViscoNnStress

@@ -23,12 +23,12 @@ FIBERSPH_INL ShiftSums<Real> shifting_sums(unsigned i, const ParticleView<Real>&
   Vec3<Real> gc{0, 0, 0};
   Real divr = 0;
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
-    const std::uint8_t kj = v.kind[j];
+    const std::uint8_t kj = v.kind_nb(j);
     // gradC (the crowding) uses the neighbours the mode allows; divr (the surface test) uses all.
     const bool counts = kj == kKindFluid || mode == 3 || (mode == 2 && kj == kKindMovingBound);
     const Vec3<Real> dx = vcast<Real>(dxd);
     const Real fac = k.fac(fsqrt(Real(r2d)));
-    const Real vol = (kj == kKindFluid ? p.massfluid : p.massbound) / v.rho[j];
+    const Real vol = (kj == kKindFluid ? p.massfluid : p.massbound) / v.velrho[j].rho;
     if (counts) gc += (vol * fac) * dx;
     divr += -vol * fac * Real(r2d);  // (x_b - x_a).gradW_ab = -fac r^2
   });

@@ -81,15 +81,16 @@ template <class Real, class Kernel>
 FIBERSPH_INL Mat3<Real> velocity_gradient(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
                                           const unsigned* cell_begin, const unsigned* cell_end,
                                           const SphParams<Real>& p, const Kernel& k, bool correct, bool two_d) {
-  const Vec3<Real> vi = v.vel[i];
+  const Vec3<Real> vi = v.velrho[i].vel;
   VelGradSums<Real> sums(correct);
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
-    const bool fluid_j = v.kind[j] == kKindFluid;
+    const bool fluid_j = v.fluid_nb(j);
     if (!sums.uses(fluid_j)) return;
+    const VelRho<Real> qj = v.velrho[j];
     const Vec3<Real> dx = vcast<Real>(dxd);  // x_a - x_b
     const Real fac = k.fac(fsqrt(Real(r2d)));
-    const Real vol = (fluid_j ? p.massfluid : p.massbound) / v.rho[j];
-    sums.add(vol, v.vel[j] - vi, fac * dx, dx);
+    const Real vol = (fluid_j ? p.massfluid : p.massbound) / qj.rho;
+    sums.add(vol, qj.vel - vi, fac * dx, dx);
   });
   return sums.result(two_d);
 }

@@ -20,10 +20,10 @@ FIBERSPH_INL Vec3<Real> laminar_viscous_pair(Vec3<Real> du, Real fac, Real r2, R
 // (mu_a + mu_b)/(rho_a rho_b) of a pair for the laminar forms. A wall particle takes the
 // viscosity of the fluid particle it faces, and ViscoBoundFactor f scales the whole fluid-wall
 // term, as Visco * f does in DualSPHysics' laminar form: f = 0 is a free-slip wall, 1 no slip.
+// rhoi, rhoj: the densities of the pair (a caller that has loaded them passes them on).
 template <class Real, int Visco>
 FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const SphParams<Real>& p, unsigned i, unsigned j,
-                                           bool fluid_j) {
-  const Real rhoi = v.rho[i], rhoj = v.rho[j];
+                                           bool fluid_j, Real rhoi, Real rhoj) {
   if constexpr (Visco == kViscoLaminar) {
     return Real(4) * (fluid_j ? p.visco : p.visco_bound) / (rhoi + rhoj);
   } else {
@@ -39,16 +39,28 @@ FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const Sp
     return mu_sum / (rhoi * rhoj);
   }
 }
+template <class Real, int Visco>
+FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const SphParams<Real>& p, unsigned i, unsigned j,
+                                           bool fluid_j) {
+  return laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j, v.velrho[i].rho, v.velrho[j].rho);
+}
 
-template <class Real, class Kernel, int Visco>
-FIBERSPH_INL Vec3<Real> viscous_operator(unsigned i, const ParticleView<Real>& v, const Vec3<Real>* u, const CellGrid& g,
+// The velocities of the particles themselves, as a field the operator can apply to.
+template <class Real> struct VelocityField {
+  const VelRho<Real>* velrho;
+  FIBERSPH_INL Vec3<Real> operator[](unsigned i) const { return velrho[i].vel; }
+};
+
+// u: a field of every particle, u[i] -> Vec3<Real> (a Krylov vector, or VelocityField).
+template <class Real, class Kernel, int Visco, class Field>
+FIBERSPH_INL Vec3<Real> viscous_operator(unsigned i, const ParticleView<Real>& v, const Field& u, const CellGrid& g,
                                          const unsigned* cell_begin, const unsigned* cell_end,
                                          const SphParams<Real>& p, const Kernel& k) {
   Vec3<Real> acc{0, 0, 0};
   if (v.kind[i] != kKindFluid) return acc;
   const Vec3<Real> ui = u[i];
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto&, auto r2d) {
-    const bool fluid_j = v.kind[j] == kKindFluid;
+    const bool fluid_j = v.fluid_nb(j);
     const Real r2 = Real(r2d);
     const Real fac = k.fac(fsqrt(r2));
     const Real mj = fluid_j ? p.massfluid : p.massbound;

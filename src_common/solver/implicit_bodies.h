@@ -11,7 +11,7 @@
 namespace fsph {
 
 // Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Their wall entries are zero:
-// the walls' velocities enter as Dirichlet values, from a.vel, in the residual only.
+// the walls' velocities enter as Dirichlet values, from a.velrho, in the residual only.
 template <class Real> struct KrylovArrays {
   Vec3<Real>* rhs;  // v*
   Vec3<Real>* r;    // residual v* - M v
@@ -37,9 +37,10 @@ template <class Real> struct ImplicitVerletKick {
       kv.rhs[i] = Vec3<Real>{0, 0, 0};
       return;
     }
-    const Vec3<Real> vs = verlet_fluid(a.vel[i], a.velm1[i], a.rho[i], a.rhom1[i], a.ace[i], a.arho[i], dt, euler).vel;
-    a.velm1[i] = a.vel[i];
-    a.vel[i] = vs;
+    const VelRho<Real> q = a.velrho[i];
+    const Vec3<Real> vs = verlet_fluid(q.vel, a.velm1[i], q.rho, a.rhom1[i], a.ace[i], a.arho[i], dt, euler).vel;
+    a.velm1[i] = q.vel;
+    a.velrho[i].vel = vs;
     kv.rhs[i] = vs;
   }
 };
@@ -55,12 +56,13 @@ template <class Real> struct ImplicitVerletFinish {
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
       const Real inv_theta = Real(1.0 / (euler ? dt : 2 * dt));
-      const Vec3<Real> ace = a.ace[i] + inv_theta * (a.vel[i] - kv.rhs[i]);
+      const VelRho<Real> q = a.velrho[i];
+      const Vec3<Real> ace = a.ace[i] + inv_theta * (q.vel - kv.rhs[i]);
       // velm1 holds the velocity at the start of the step since the kick.
-      const FluidUpdate<Real> u = verlet_fluid(a.velm1[i], a.velm1[i], a.rho[i], a.rhom1[i], ace, a.arho[i], dt, euler);
+      const FluidUpdate<Real> u = verlet_fluid(a.velm1[i], a.velm1[i], q.rho, a.rhom1[i], ace, a.arho[i], dt, euler);
       a.pos[i] = a.pos[i] + u.dpos;
-      a.rhom1[i] = a.rho[i];
-      a.rho[i] = u.rho;
+      a.rhom1[i] = q.rho;
+      a.velrho[i].rho = u.rho;
     } else {
       verlet_boundary(a, i, dt, euler, rho0);
     }
@@ -78,7 +80,7 @@ template <class Real> struct ImplicitSymplecticKick {
       return;
     }
     const Vec3<Real> vs = a.velpre[i] + Real(h) * a.ace[i];
-    a.vel[i] = vs;
+    a.velrho[i].vel = vs;
     kv.rhs[i] = vs;
   }
 };
@@ -92,7 +94,7 @@ template <class Real> struct ImplicitGuessBody {
   KrylovArrays<Real> kv;
   Real theta;
   FIBERSPH_INL void operator()(unsigned i) const {
-    if (a.kind[i] == kKindFluid) a.vel[i] = kv.rhs[i] + theta * kv.av[i];
+    if (a.kind[i] == kKindFluid) a.velrho[i].vel = kv.rhs[i] + theta * kv.av[i];
   }
 };
 template <class Real> struct ImplicitSaveAccBody {
@@ -100,7 +102,7 @@ template <class Real> struct ImplicitSaveAccBody {
   KrylovArrays<Real> kv;
   Real inv_theta;
   FIBERSPH_INL void operator()(unsigned i) const {
-    kv.av[i] = a.kind[i] == kKindFluid ? inv_theta * (a.vel[i] - kv.rhs[i]) : Vec3<Real>{0, 0, 0};
+    kv.av[i] = a.kind[i] == kKindFluid ? inv_theta * (a.velrho[i].vel - kv.rhs[i]) : Vec3<Real>{0, 0, 0};
   }
 };
 
@@ -129,8 +131,8 @@ template <class Real, class Kernel, int Visco> struct ImplicitResidualBody {  //
       kv.r[i] = Vec3<Real>{0, 0, 0};
       return;
     }
-    const Vec3<Real> mv = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), a.vel, nb.grid, nb.cell_begin,
-                                                                     nb.cell_end, nb.p, nb.k, theta);
+    const Vec3<Real> mv = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), VelocityField<Real>{a.velrho}, nb.grid,
+                                                                     nb.cell_begin, nb.cell_end, nb.p, nb.k, theta);
     kv.r[i] = kv.rhs[i] - mv;
   }
 };
@@ -159,7 +161,7 @@ template <class Real> struct VelocityScaleTerm {  // |v*|^2: v* on fluid particl
   StateArrays<Real> a;
   KrylovArrays<Real> kv;
   FIBERSPH_INL double operator()(unsigned i) const {
-    const Vec3<Real> v = a.kind[i] == kKindFluid ? kv.rhs[i] : a.vel[i];
+    const Vec3<Real> v = a.kind[i] == kKindFluid ? kv.rhs[i] : a.velrho[i].vel;
     return ddot(v, v);
   }
 };
@@ -176,7 +178,7 @@ template <class Real> struct CgStepBody {
   Real alpha;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) return;
-    a.vel[i] += alpha * kv.p[i];
+    a.velrho[i].vel += alpha * kv.p[i];
     kv.r[i] += (-alpha) * kv.q[i];
   }
 };

@@ -39,7 +39,7 @@ template <class Real, class Backend> class ImplicitSolver {
   explicit ImplicitSolver(const ImplicitSettings& s) : s_(s) {}
   const ImplicitSettings& settings() const { return s_; }
 
-  // Solves (I - theta A) v = v* for the fluid velocities, in place: a.vel holds v* on entry (and
+  // Solves (I - theta A) v = v* for the fluid velocities, in place: a.velrho holds v* on entry (and
   // kv.rhs a copy of it), the wall velocities are the Dirichlet values.
   template <class K, int V> ImplicitSolveResult solve(Backend& b, const Neighbours<Real, K>& nb, double theta) const {
     const StateArrays<Real> a = b.arrays();

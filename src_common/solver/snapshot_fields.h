@@ -15,8 +15,8 @@
 namespace fsph {
 
 template <class Real>
-Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d* pos_, const Vec3<Real>* vel_,
-                        const Real* rho_, const std::uint16_t* mk_, const std::uint8_t* kind_,
+Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d* pos_, const VelRho<Real>* velrho_,
+                        const std::uint16_t* mk_, const std::uint8_t* kind_,
                         const std::uint32_t* idp_, const std::uint8_t* excl_, const TaitEos<Real>& eos,
                         const Real* visc_ = nullptr, const Sym3<Real>* orient_ = nullptr,
                         const signed char* fibre_of_mk = nullptr) {
@@ -31,9 +31,9 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
     if (excl_[i] != kKeep) continue;  // flagged in the last step: not part of the state any more
     idp.push_back(idp_[i]);
     pos.push_back(pos_[i]);
-    vel.push_back(vel_[i]);
-    rho.push_back(rho_[i]);
-    press.push_back(eos.pressure(rho_[i]));
+    vel.push_back(velrho_[i].vel);
+    rho.push_back(velrho_[i].rho);
+    press.push_back(eos.pressure(velrho_[i].rho));
     mk.push_back(mk_[i]);
     kind.push_back(kind_[i]);
     if (visc_) visc.push_back(visc_[i]);

@@ -13,9 +13,7 @@ namespace fsph {
 template <class Real> struct StateArrays {
   unsigned n;
   Vec3d* pos;
-  Vec3<Real>* vel;
-  Real* rho;
-  Real* press;
+  VelRho<Real>* velrho;  // velocity and density, one word (the pressure follows from the density)
   std::uint8_t* kind;
   std::uint16_t* mk;
   std::uint32_t* idp;
@@ -47,10 +45,11 @@ template <class Real> struct StateArrays {
   Sym3<Real>* dorient;
   Mat3<Real>* vgrad;
   std::uint32_t* orient_fix;
-  // Single precision only (else null): positions relative to their cells at the last sort.
+  // Single precision only (else null): positions relative to their cells at the last sort, with
+  // the kinds in their cell words.
   CellPos* pc;
 
-  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, vel, rho, press, kind, mk, visc, tau, pc}; }
+  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, velrho, kind, mk, visc, tau, pc}; }
 };
 
 }  // namespace fsph

@@ -23,17 +23,11 @@ template <class Real, class Kernel> struct Neighbours {
   Kernel k;
 };
 
-// Single precision: every particle's position relative to its cell, after each sort.
+// Single precision: every particle's position relative to its cell, and its kind, after each sort.
 template <class Real> struct CellPosBody {
   StateArrays<Real> a;
   CellGrid g;
-  FIBERSPH_INL void operator()(unsigned i) const { a.pc[i] = g.cell_pos(a.pos[i]); }
-};
-
-template <class Real> struct PressureBody {
-  StateArrays<Real> a;
-  TaitEos<Real> eos;
-  FIBERSPH_INL void operator()(unsigned i) const { a.press[i] = eos.pressure(a.rho[i]); }
+  FIBERSPH_INL void operator()(unsigned i) const { a.pc[i] = g.cell_pos(a.pos[i], a.kind[i]); }
 };
 
 // Grad (runs with fibres): also the velocity gradient of every fibre particle, into a.vgrad.
@@ -69,7 +63,7 @@ template <class Real> struct FluidSpeed2 {  // |v|^2 of fluid particles (non-fin
   StateArrays<Real> a;
   FIBERSPH_INL Real operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid || a.excl[i] != kKeep) return Real(0);
-    const Real q = norm2(a.vel[i]);
+    const Real q = norm2(a.velrho[i].vel);
     return ffinite(q) ? q : Real(1e30);
   }
 };
@@ -92,7 +86,7 @@ template <class Real, class Kernel, bool Stress> struct ViscosityBody {
   FIBERSPH_INL void operator()(unsigned i) const {
     const int ph = a.kind[i] == kKindFluid && a.mk[i] < kMaxPhaseMk ? nb.p.nn.phase_of_mk[a.mk[i]] : -1;
     if (ph < 0) {  // boundary (takes the viscosity of the fluid it faces) or a Newtonian fluid
-      a.visc[i] = a.kind[i] == kKindFluid ? nb.p.visco * a.rho[i] : Real(0);
+      a.visc[i] = a.kind[i] == kKindFluid ? nb.p.visco * a.velrho[i].rho : Real(0);
       a.nu[i] = a.kind[i] == kKindFluid ? nb.p.visco : Real(0);
       if constexpr (Stress)
         for (int c = 0; c < 6; ++c) a.tau[6 * i + c] = Real(0);
@@ -103,7 +97,7 @@ template <class Real, class Kernel, bool Stress> struct ViscosityBody {
     const StrainRate<Real> sr = deviatoric_strain_rate(L);
     const Real mu = nb.p.nn.law[ph].apparent_viscosity(sr.gdot);
     a.visc[i] = mu;
-    a.nu[i] = mu / a.rho[i];
+    a.nu[i] = mu / a.velrho[i].rho;
     if constexpr (Stress)
       for (int c = 0; c < 6; ++c) a.tau[6 * i + c] = Real(2) * mu * sr.ds[c];
   }
@@ -127,7 +121,7 @@ template <class Real> struct ShiftApplyBody {
   double dt;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) return;
-    a.pos[i] = a.pos[i] + shift_displacement(ShiftSums<Real>{a.gradc[i], a.divr[i]}, a.vel[i], h, coef, tfs, dt);
+    a.pos[i] = a.pos[i] + shift_displacement(ShiftSums<Real>{a.gradc[i], a.divr[i]}, a.velrho[i].vel, h, coef, tfs, dt);
   }
 };
 
@@ -140,7 +134,7 @@ template <class Real> struct MotionBody {
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindMovingBound || a.mk[i] != mk) return;
     a.pos[i] = a.pos[i] + disp;
-    a.vel[i] = vel;
+    a.velrho[i].vel = vel;
     if (a.velm1) a.velm1[i] = vel;
     if (a.velpre) a.velpre[i] = vel;
   }
@@ -149,9 +143,10 @@ template <class Real> struct MotionBody {
 // Verlet for a boundary particle (the same with and without implicit viscosity): density only.
 template <class Real>
 FIBERSPH_INL void verlet_boundary(const StateArrays<Real>& a, unsigned i, double dt, bool euler, Real rho0) {
-  const Real r = verlet_bound_rho(a.rho[i], a.rhom1[i], a.arho[i], dt, euler, rho0);
-  a.rhom1[i] = a.rho[i];
-  a.rho[i] = r;
+  const Real rho = a.velrho[i].rho;
+  const Real r = verlet_bound_rho(rho, a.rhom1[i], a.arho[i], dt, euler, rho0);
+  a.rhom1[i] = rho;
+  a.velrho[i].rho = r;
 }
 
 template <class Real> struct VerletBody {
@@ -161,12 +156,12 @@ template <class Real> struct VerletBody {
   Real rho0;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
-      const FluidUpdate<Real> u = verlet_fluid(a.vel[i], a.velm1[i], a.rho[i], a.rhom1[i], a.ace[i], a.arho[i], dt, euler);
+      const VelRho<Real> q = a.velrho[i];
+      const FluidUpdate<Real> u = verlet_fluid(q.vel, a.velm1[i], q.rho, a.rhom1[i], a.ace[i], a.arho[i], dt, euler);
       a.pos[i] = a.pos[i] + u.dpos;
-      a.velm1[i] = a.vel[i];
-      a.vel[i] = u.vel;
-      a.rhom1[i] = a.rho[i];
-      a.rho[i] = u.rho;
+      a.velm1[i] = q.vel;
+      a.rhom1[i] = q.rho;
+      a.velrho[i] = {u.vel, u.rho};
     } else {
       verlet_boundary(a, i, dt, euler, rho0);
     }
@@ -176,8 +171,9 @@ template <class Real> struct VerletBody {
 template <class Real> struct SaveStartBody {  // symplectic: remember the state at the start of the step
   StateArrays<Real> a;
   FIBERSPH_INL void operator()(unsigned i) const {
-    a.velpre[i] = a.vel[i];
-    a.rhopre[i] = a.rho[i];
+    const VelRho<Real> q = a.velrho[i];
+    a.velpre[i] = q.vel;
+    a.rhopre[i] = q.rho;
   }
 };
 
@@ -192,11 +188,11 @@ template <class Real> struct SymplecticPredictBody {
     if (a.kind[i] == kKindFluid) {
       const FluidUpdate<Real> u = symplectic_predict(a.velpre[i], a.rhopre[i], a.ace[i], a.arho[i], dt);
       a.pos[i] = a.pos[i] + u.dpos;
-      if (!solved) a.vel[i] = u.vel;
-      a.rho[i] = u.rho;
+      if (solved) a.velrho[i].rho = u.rho;
+      else a.velrho[i] = {u.vel, u.rho};
     } else {
       const Real r = a.rhopre[i] + Real(0.5 * dt) * a.arho[i];
-      a.rho[i] = r < rho0 ? rho0 : r;
+      a.velrho[i].rho = r < rho0 ? rho0 : r;
     }
   }
 };
@@ -208,17 +204,18 @@ template <class Real> struct SymplecticCorrectBody {
   bool solved = false;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFluid) {
-      const FluidUpdate<Real> u = symplectic_correct(a.velpre[i], a.rhopre[i], a.rho[i], a.ace[i], a.arho[i], dt);
+      const VelRho<Real> q = a.velrho[i];
+      const FluidUpdate<Real> u = symplectic_correct(a.velpre[i], a.rhopre[i], q.rho, a.ace[i], a.arho[i], dt);
       if (solved) {
-        a.pos[i] = a.pos[i] + symplectic_correct_dpos(a.vel[i], dt);
+        a.pos[i] = a.pos[i] + symplectic_correct_dpos(q.vel, dt);
+        a.velrho[i].rho = u.rho;
       } else {
         a.pos[i] = a.pos[i] + u.dpos;
-        a.vel[i] = u.vel;
+        a.velrho[i] = {u.vel, u.rho};
       }
-      a.rho[i] = u.rho;
     } else {
-      const Real r = symplectic_correct_rho(a.rhopre[i], a.rho[i], a.arho[i], dt);
-      a.rho[i] = r < rho0 ? rho0 : r;
+      const Real r = symplectic_correct_rho(a.rhopre[i], a.velrho[i].rho, a.arho[i], dt);
+      a.velrho[i].rho = r < rho0 ? rho0 : r;
     }
   }
 };
@@ -297,7 +294,8 @@ template <class Real> struct CheckBody {
     if (a.kind[i] == kKindFixedBound || a.excl[i] != kKeep) return;
     a.pos[i] = wrap_periodic(a.pos[i], domain);
     if (a.kind[i] != kKindFluid) return;
-    a.excl[i] = check_fluid_particle(a.pos[i], a.vel[i], a.rho[i], domain, rho_min, rho_max);
+    const VelRho<Real> q = a.velrho[i];
+    a.excl[i] = check_fluid_particle(a.pos[i], q.vel, q.rho, domain, rho_min, rho_max);
   }
 };
 

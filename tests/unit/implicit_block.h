@@ -31,7 +31,6 @@ struct ViscousBlock : ParticleBlock {
       }
     end = unsigned(pos.size());
     vel.assign(pos.size(), {0, 0, 0});
-    press.assign(pos.size(), 0.0);
     rho.resize(pos.size());
     visc.resize(pos.size());
     mk.assign(pos.size(), 0);
@@ -39,6 +38,7 @@ struct ViscousBlock : ParticleBlock {
       rho[i] = 1000 + drho(rng);
       visc[i] = kind[i] == kKindFluid ? mu(pos[i].x / dp, pos[i].z / dp) : 0.0;
     }
+    pack();
     h = 1.2 * std::sqrt(2.0) * dp;
     k = WendlandKernel<double>::make(h, 2);
     p.h = h;
@@ -52,8 +52,7 @@ struct ViscousBlock : ParticleBlock {
     dinv.assign(pos.size(), 0.0);
   }
   ParticleView<double> vview() const {
-    return {unsigned(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), kind.data(), mk.data(), visc.data(),
-            nullptr};
+    return {unsigned(pos.size()), pos.data(), velrho.data(), kind.data(), mk.data(), visc.data(), nullptr};
   }
   Neighbours<double, WendlandKernel<double>> nb() const { return {grid, &begin, &end, p, k}; }
 
@@ -62,9 +61,7 @@ struct ViscousBlock : ParticleBlock {
     StateArrays<double> a{};
     a.n = unsigned(pos.size());
     a.pos = pos.data();
-    a.vel = vel.data();
-    a.rho = rho.data();
-    a.press = press.data();
+    a.velrho = velrho.data();
     a.kind = kind.data();
     a.mk = mk.data();
     a.visc = visc.data();

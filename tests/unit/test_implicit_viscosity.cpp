@@ -56,20 +56,20 @@ template <int V> void check_symmetric(const ViscousBlock& b) {
 // Solves M v = M v_exact from v = rhs, walls at given velocities; err: |v - v_exact| / |v*|.
 ImplicitSolveResult manufactured(ViscousBlock& b, double theta, const ImplicitSettings& cfg, double* err = nullptr) {
   const auto exact = random_field(b, 3, false);  // walls get velocities too: Dirichlet values
-  b.vel = exact;
+  for (std::size_t i = 0; i < exact.size(); ++i) b.velrho[i].vel = exact[i];
   std::vector<Vec3<double>> rhs(b.pos.size(), {0, 0, 0});
   const auto v = b.vview();
   for (unsigned i = 0; i < rhs.size(); ++i)
     rhs[i] = implicit_matrix_apply<double, K, kViscoNnLaminar>(i, v, exact.data(), b.grid, &b.begin, &b.end, b.p, b.k, theta);
   for (unsigned i = 0; i < rhs.size(); ++i)
-    if (b.kind[i] == kKindFluid) b.vel[i] = rhs[i];
+    if (b.kind[i] == kKindFluid) b.velrho[i].vel = rhs[i];
   b.kv[0] = rhs;
   double v2 = 0;  // the solver's scale: |v*| over every particle
-  for (const auto& x : b.vel) v2 += norm2(x);
+  for (const auto& x : b.velrho) v2 += norm2(x.vel);
   const ImplicitSolver<double, ViscousBlock> s(cfg);
   const ImplicitSolveResult r = s.solve<K, kViscoNnLaminar>(b, b.nb(), theta);
   double e2 = 0;
-  for (std::size_t i = 0; i < rhs.size(); ++i) e2 += norm2(b.vel[i] - exact[i]);
+  for (std::size_t i = 0; i < rhs.size(); ++i) e2 += norm2(b.velrho[i].vel - exact[i]);
   if (err) *err = std::sqrt(e2 / v2);
   return r;
 }

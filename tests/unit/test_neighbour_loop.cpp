@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <utility>
@@ -28,7 +29,8 @@ Sorted sort_into(const CellGrid& g, std::vector<Vec3d> pos) {
   const unsigned nc = g.ncells();
   s.begin.assign(nc, unsigned(pos.size()));
   s.end.assign(nc, 0);
-  for (unsigned i = 0; i < pos.size(); ++i) s.pc.push_back(g.cell_pos(pos[i]));
+  // Every kind in the cell words: the loop must read the cells past the kind bits.
+  for (unsigned i = 0; i < pos.size(); ++i) s.pc.push_back(g.cell_pos(pos[i], std::uint8_t(i % 3)));
   // Lower bounds: empty cells start where the next one does, as the engines build them.
   unsigned k = 0;
   for (unsigned c = 0; c < nc; ++c) {
@@ -112,4 +114,18 @@ TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleOutsideTheGrid) {
   // Particles beyond the domain are clamped into the edge cells by both loops.
   const DomainBox d{{0, 0, 0}, {0.05, 0.05, 0.05}, {0, 0, 0}};
   expect_same_pairs(d, 0.005, 3, 2, random_in(d, 1500, 3, 17, 0.05));
+}
+
+TEST(NeighbourLoop, KindRidesInTheCellWord) {
+  const DomainBox d{{0, 0, 0}, {0.05, 0.05, 0.05}, {0, 0, 0}};
+  const CellGrid g = make_cell_grid(d, 0.005, 3, 2);
+  for (const Vec3d& p : random_in(d, 200, 3, 19, 0.05))
+    for (std::uint8_t k : {kKindFixedBound, kKindMovingBound, kKindFluid}) {
+      const CellPos c = g.cell_pos(p, k);
+      EXPECT_EQ(c.cell(), g.cell_of(p));
+      EXPECT_EQ(c.kind(), k);
+    }
+  // Cell indices must stay below the kind bits: a grid of more than 2^30 cells is refused.
+  const DomainBox big{{0, 0, 0}, {11, 10, 10}, {0, 0, 0}};
+  EXPECT_THROW(make_cell_grid(big, 0.01, 3, 2), std::runtime_error);
 }
