@@ -3,6 +3,7 @@
 // pointers, and every formula they apply lives in src_common/physics.
 #pragma once
 #include "neighbours/cell_grid.h"
+#include "physics/first_moment.h"
 #include "physics/integrators.h"
 #include "physics/interaction.h"
 #include "physics/orientation.h"
@@ -42,7 +43,12 @@ template <class Real, class Kernel, int Visco, int Ddt, bool Grad> struct Intera
     if constexpr (Grad) {
       if (fibre) a.vgrad[i] = g.result(nb.p.orient.two_d != 0);
     }
-    a.ace[i] = a.kind[i] == kKindFluid ? r.ace + nb.p.gravity : r.ace;
+    Vec3<Real> ace = a.kind[i] == kKindFluid ? r.ace + nb.p.gravity : r.ace;
+#ifndef __CUDACC__  // CPU only for now: make_gpu_engine refuses it (no device parity yet)
+    if (nb.p.nn.first_moment)  // explicit also with implicit viscosity: the solve keeps a symmetric matrix
+      ace += laminar_first_moment_acc<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
+#endif
+    a.ace[i] = ace;
     a.arho[i] = r.arho;
     a.viscdt[i] = r.viscdt;
   }
@@ -84,7 +90,7 @@ template <class Real, class Kernel, bool Stress> struct ViscosityBody {
   StateArrays<Real> a;
   Neighbours<Real, Kernel> nb;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const int ph = a.kind[i] == kKindFluid && a.mk[i] < kMaxPhaseMk ? nb.p.nn.phase_of_mk[a.mk[i]] : -1;
+    const int ph = nb.p.nn.phase_of(a.kind[i] == kKindFluid, a.mk[i]);
     if (ph < 0) {  // boundary (takes the viscosity of the fluid it faces) or a Newtonian fluid
       a.visc[i] = a.kind[i] == kKindFluid ? nb.p.visco * a.velrho[i].rho : Real(0);
       a.nu[i] = a.kind[i] == kKindFluid ? nb.p.visco : Real(0);
