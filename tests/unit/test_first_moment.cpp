@@ -25,6 +25,7 @@ TEST(FirstMoment, CancelsTheOperatorOnALinearField) {
     const Vec3d& x = b.pos[i];
     b.vel[i] = {3.0 * x.x + 20.0 * x.z, 0.0, -7.0 * x.x - 3.0 * x.z};
   }
+  b.pack();  // vel into the packed velrho the view reads
   const auto v = b.vview();
   double err = 0, raw = 0, corr = 0;
   for (unsigned i = 0; i < b.pos.size(); ++i) {
@@ -47,6 +48,7 @@ TEST(FirstMoment, OnlyOnNonNewtonianParticles) {
   b.p.nn.vgrad_correction = 1;
   b.p.nn.two_d = 1;
   for (std::size_t i = 0; i < b.pos.size(); ++i) b.vel[i] = {20.0 * b.pos[i].z, 0.0, 0.0};
+  b.pack();
   const auto v = b.vview();
   for (unsigned i = 0; i < b.pos.size(); ++i) {
     const Vec3<double> c = laminar_first_moment_acc<double, K>(i, v, b.grid, &b.begin, &b.end, b.p, b.k);
