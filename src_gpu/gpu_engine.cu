@@ -124,7 +124,6 @@ template <class Real> class GpuEngine final : public Engine {
     implicit_ = s.params.visco_implicit != 0;
     chebyshev_ = implicit_ && s.params.visco_implicit_precond == "chebyshev";
     if (implicit_) {
-      dsum_d_.resize(1);
       kv_av_.upload(std::vector<Vec3<Real>>(n, Vec3<Real>{0, 0, 0}));
     }
     if (fibres_) {  // runs with fibres only
@@ -139,6 +138,7 @@ template <class Real> class GpuEngine final : public Engine {
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
     pend_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
+    dsum_d_.resize(1);  // every run: the kinetic energy (StopKineticRatio, run.json) is a sum
     nfluid_ = s.count(kKindFluid);
     n_ = unsigned(n);
   }
@@ -420,7 +420,7 @@ int gpu_device_count() {
 
 std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
   // Not compiled into the GPU kernels (step_bodies.h) until a device parity run is recorded.
-  if (setup.visco_kind == kViscoNnLaminar && setup.params.nn_viscous_first_moment != 0)
+  if (setup.first_moment_correction())
     throw RunError("NNViscousFirstMoment 1 runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
                    "run with -cpu or set NNViscousFirstMoment 0");
   if (gpu_device_count() == 0)
