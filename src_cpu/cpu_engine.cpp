@@ -99,7 +99,7 @@ template <class Real> class CpuEngine final : public Engine {
   double bytes_per_particle() const override {
     const double n = double(std::max<std::size_t>(1, pos_.size()));
     double b = 0;
-    b += bytes(pos_) + bytes(velrho_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
+    b += bytes(pos_) + bytes(velrho_) + bytes(press_) + bytes(kind_) + bytes(mk_) + bytes(idp_) + bytes(excl_);
     b += bytes(velm1_) + bytes(rhom1_) + bytes(velpre_) + bytes(rhopre_);
     b += bytes(ace_) + bytes(arho_) + bytes(viscdt_) + bytes(key_) + bytes(perm_);
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
@@ -118,7 +118,7 @@ template <class Real> class CpuEngine final : public Engine {
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
-    return {unsigned(pos_.size()), ptr(pos_), ptr(velrho_), ptr(kind_), ptr(mk_), ptr(idp_),
+    return {unsigned(pos_.size()), ptr(pos_), ptr(velrho_), ptr(press_), ptr(kind_), ptr(mk_), ptr(idp_),
             ptr(excl_), ptr(velm1_), ptr(rhom1_), ptr(velpre_), ptr(rhopre_), ptr(ace_), ptr(arho_),
             ptr(viscdt_), ptr(visc_), ptr(nu_), ptr(tau_), ptr(gradc_), ptr(divr_),
             ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_), ptr(pc_)};
@@ -216,6 +216,7 @@ template <class Real> class CpuEngine final : public Engine {
   }
   void resize_rates(std::size_t n) {
     if (sizeof(Real) == sizeof(float)) pc_.resize(n);  // rebuilt after every sort
+    press_.resize(n);
     ace_.resize(n);
     arho_.resize(n);
     viscdt_.resize(n);
@@ -257,7 +258,7 @@ template <class Real> class CpuEngine final : public Engine {
   std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;
   std::vector<Vec3<Real>> velm1_, velpre_, ace_, tmp_vel_, gradc_;
-  std::vector<Real> rhom1_, rhopre_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
+  std::vector<Real> rhom1_, rhopre_, press_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
   std::vector<std::uint8_t> kind_, excl_, tmp_u8_;
   std::vector<std::uint16_t> mk_, tmp_u16_;
   std::vector<std::uint32_t> idp_, tmp_u32_;

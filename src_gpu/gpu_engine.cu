@@ -163,7 +163,7 @@ template <class Real> class GpuEngine final : public Engine {
     return c;
   }
   double bytes_per_particle() const override {
-    double b = pos_.bytes() + velrho_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
+    double b = pos_.bytes() + velrho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
                excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pc_.bytes() + velpre_.bytes() + rhopre_.bytes() +
                ace_.bytes() + arho_.bytes() + viscdt_.bytes() + key_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
@@ -189,7 +189,7 @@ template <class Real> class GpuEngine final : public Engine {
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
-    return {n_, pos_.data(), velrho_.data(), kind_.data(), mk_.data(), idp_.data(),
+    return {n_, pos_.data(), velrho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
             excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
             arho_.data(), viscdt_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
             orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), pc_.data()};
@@ -351,6 +351,7 @@ template <class Real> class GpuEngine final : public Engine {
   }
   void resize_rates(std::size_t n) {
     if (sizeof(Real) == sizeof(float)) pc_.resize(n);
+    press_.resize(n);
     ace_.resize(n);
     arho_.resize(n);
     viscdt_.resize(n);
@@ -391,7 +392,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<CellPos> pc_;  // single precision: rebuilt after every sort
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
   DeviceBuffer<Vec3<Real>> velm1_, velpre_, ace_, gradc_;
-  DeviceBuffer<Real> rhom1_, rhopre_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
+  DeviceBuffer<Real> rhom1_, rhopre_, press_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

@@ -16,22 +16,6 @@ FIBERSPH_INL float  fabsr(float x)  { return fabsf(x); }
 FIBERSPH_INL double fabsr(double x) { return fabs(x); }
 FIBERSPH_INL float  ffloor(float x)  { return floorf(x); }
 FIBERSPH_INL double ffloor(double x) { return floor(x); }
-// a * b rounded on its own, never fused with a neighbouring add into an FMA (nvcc contracts by
-// default; the host build has no FMA): a product computed inline rounds as it does when stored.
-FIBERSPH_INL float fmul_rn(float a, float b) {
-#ifdef __CUDA_ARCH__
-  return __fmul_rn(a, b);
-#else
-  return a * b;
-#endif
-}
-FIBERSPH_INL double fmul_rn(double a, double b) {
-#ifdef __CUDA_ARCH__
-  return __dmul_rn(a, b);
-#else
-  return a * b;
-#endif
-}
 template <class T> FIBERSPH_INL T fmin2(T a, T b) { return a < b ? a : b; }
 template <class T> FIBERSPH_INL T fmax2(T a, T b) { return a > b ? a : b; }
 template <class T> FIBERSPH_INL bool ffinite(T x) { return x == x && x - x == T(0); }

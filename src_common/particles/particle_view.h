@@ -5,8 +5,8 @@
 // neighbour loops compute distances in float without losing accuracy far from the origin.
 // What a neighbour loop reads per neighbour is packed into as few aligned words as possible:
 // velocity and density share one VelRho (16 bytes in float), and in single precision the kind
-// rides in the top bits of the CellPos cell word, so a neighbour costs two 16-byte loads. The
-// pressure is not stored: it follows from the density by the equation of state (physics/eos.h).
+// rides in the top bits of the CellPos cell word, so a neighbour costs two 16-byte loads and the
+// stored pressure (computed once per particle per step, PressureBody) one scalar load.
 #pragma once
 #include <cstdint>
 
@@ -41,6 +41,7 @@ template <class Real> struct ParticleView {
   unsigned n;
   const Vec3d* pos;
   const VelRho<Real>* velrho;
+  const Real* press;  // Tait pressure of rho, written once per step before the interaction
   const std::uint8_t* kind;
   const std::uint16_t* mk;
   const Real* visc;  // apparent dynamic viscosity (non-Newtonian runs), else null

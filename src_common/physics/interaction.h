@@ -12,8 +12,8 @@
 //   Density diffusion D_a = 2 delta h c0 sum_b psi_ab r_ab.gradW_ab / (r_ab^2 + eta^2) V_b with
 //     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
 //     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
-// Pressures come from the densities by the Tait equation (eos.h), per particle and per pair:
-// the neighbour's velocity and density are one VelRho load, its kind rides with its position.
+// The neighbour's velocity and density are one VelRho load, its kind rides with its position,
+// its pressure (stored once per step by PressureBody) is one scalar load.
 // Boundary particles (DBC) only integrate continuity, from fluid neighbours.
 // With Grad (runs with fibres) and a non-null grad, the same loop also sums the velocity
 // gradient of particle a (velocity_gradient.h).
@@ -41,14 +41,14 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
                                                         VelGradSums<Real>* grad = nullptr) {
   const VelRho<Real> qi = v.velrho[i];
   const Vec3<Real> vi = qi.vel;
-  const Real rhoi = qi.rho, pri = p.eos.pressure(rhoi);
+  const Real rhoi = qi.rho, pri = v.press[i];
   const bool fluid_i = v.kind[i] == kKindFluid;
   Vec3<Real> ace{0, 0, 0};
   Real arho = 0, ddt = 0, viscdt = 0;
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const bool fluid_j = v.fluid_nb(j);
     if (!fluid_i && !fluid_j) return;  // boundary-boundary pairs do not interact
-    const VelRho<Real> qj = v.velrho[j];  // with pc[j] (kind, distance): all this pair loads
+    const VelRho<Real> qj = v.velrho[j];  // with pc[j] (kind, distance) and press[j]: all this pair loads
     const Real r2 = Real(r2d);
     const Vec3<Real> dx = vcast<Real>(dxd);
     const Real fac = k.fac(fsqrt(r2));
@@ -64,7 +64,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     viscdt = fmax2(viscdt, fabsr(p.h * dot_rr2));
     if (!fluid_i) return;
     // Pressure.
-    const Real prs = (pri + p.eos.pressure(rhoj)) / (rhoi * rhoj);
+    const Real prs = (pri + v.press[j]) / (rhoi * rhoj);
     Real f = -mj * prs * fac;  // acceleration = f * r_ab
     // Viscosity.
     if constexpr (Visco == kViscoArtificial) {

@@ -13,7 +13,8 @@ namespace fsph {
 template <class Real> struct StateArrays {
   unsigned n;
   Vec3d* pos;
-  VelRho<Real>* velrho;  // velocity and density, one word (the pressure follows from the density)
+  VelRho<Real>* velrho;  // velocity and density, one word
+  Real* press;           // Tait pressure of rho (PressureBody, once per step)
   std::uint8_t* kind;
   std::uint16_t* mk;
   std::uint32_t* idp;
@@ -49,7 +50,7 @@ template <class Real> struct StateArrays {
   // the kinds in their cell words.
   CellPos* pc;
 
-  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, velrho, kind, mk, visc, tau, pc}; }
+  FIBERSPH_INL ParticleView<Real> view() const { return {n, pos, velrho, press, kind, mk, visc, tau, pc}; }
 };
 
 }  // namespace fsph

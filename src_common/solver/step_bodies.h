@@ -31,6 +31,12 @@ template <class Real> struct CellPosBody {
   FIBERSPH_INL void operator()(unsigned i) const { a.pc[i] = g.cell_pos(a.pos[i], a.kind[i]); }
 };
 
+template <class Real> struct PressureBody {
+  StateArrays<Real> a;
+  TaitEos<Real> eos;
+  FIBERSPH_INL void operator()(unsigned i) const { a.press[i] = eos.pressure(a.velrho[i].rho); }
+};
+
 // Grad (runs with fibres): also the velocity gradient of every fibre particle, into a.vgrad.
 template <class Real, class Kernel, int Visco, int Ddt, bool Grad> struct InteractionBody {
   StateArrays<Real> a;

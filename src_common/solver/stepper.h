@@ -53,6 +53,7 @@ template <class Real, class Backend> class Stepper {
  private:
   void rates(double& max_ace, double& max_viscdt) {
     const StateArrays<Real> a = b_.arrays();
+    b_.for_each(a.n, PressureBody<Real>{a, p_.eos});
     dispatch_physics<Real>(s_.params.kernel, s_.visco_kind, s_.params.density_dt,
                            [&](auto ktag, auto vtag, auto dtag) {
       using K = typename decltype(ktag)::type;

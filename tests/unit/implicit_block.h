@@ -31,6 +31,7 @@ struct ViscousBlock : ParticleBlock {
       }
     end = unsigned(pos.size());
     vel.assign(pos.size(), {0, 0, 0});
+    press.assign(pos.size(), 0.0);
     rho.resize(pos.size());
     visc.resize(pos.size());
     mk.assign(pos.size(), 0);
@@ -52,7 +53,7 @@ struct ViscousBlock : ParticleBlock {
     dinv.assign(pos.size(), 0.0);
   }
   ParticleView<double> vview() const {
-    return {unsigned(pos.size()), pos.data(), velrho.data(), kind.data(), mk.data(), visc.data(), nullptr};
+    return {unsigned(pos.size()), pos.data(), velrho.data(), press.data(), kind.data(), mk.data(), visc.data(), nullptr};
   }
   Neighbours<double, WendlandKernel<double>> nb() const { return {grid, &begin, &end, p, k}; }
 
@@ -62,6 +63,7 @@ struct ViscousBlock : ParticleBlock {
     a.n = unsigned(pos.size());
     a.pos = pos.data();
     a.velrho = velrho.data();
+    a.press = press.data();
     a.kind = kind.data();
     a.mk = mk.data();
     a.visc = visc.data();

@@ -13,7 +13,7 @@ namespace fsph::test {
 struct ParticleBlock {
   std::vector<Vec3d> pos;
   std::vector<Vec3<double>> vel;  // set by the caller, packed into velrho by fill_fluid / pack
-  std::vector<double> rho;
+  std::vector<double> rho, press;
   std::vector<VelRho<double>> velrho;  // what the physics reads
   std::vector<std::uint8_t> kind;
   unsigned begin = 0, end = 0;  // the one cell holds every particle
@@ -22,6 +22,7 @@ struct ParticleBlock {
   // Fluid at rest density 1000, pressure 0, for the particles in pos (vel set by the caller).
   void fill_fluid() {
     rho.assign(pos.size(), 1000.0);
+    press.assign(pos.size(), 0.0);
     kind.assign(pos.size(), kKindFluid);
     end = unsigned(pos.size());
     pack();
@@ -32,7 +33,7 @@ struct ParticleBlock {
     for (std::size_t i = 0; i < pos.size(); ++i) velrho[i] = {vel[i], rho[i]};
   }
   ParticleView<double> view() const {
-    return {unsigned(pos.size()), pos.data(), velrho.data(), kind.data(), nullptr, nullptr, nullptr};
+    return {unsigned(pos.size()), pos.data(), velrho.data(), press.data(), kind.data(), nullptr, nullptr, nullptr};
   }
 };
 

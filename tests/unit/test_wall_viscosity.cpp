@@ -12,10 +12,10 @@ using namespace fsph;
 TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
   const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
   const VelRho<double> vr[2] = {{{1, 0, 0}, 1000}, {{0, 0, 0}, 1010}};
-  const double visc[2] = {5.0, 0.0};
+  const double press[2] = {0, 0}, visc[2] = {5.0, 0.0};
   const std::uint8_t kind[2] = {kKindFluid, kKindFixedBound};
   const std::uint16_t mk[2] = {0, 0};
-  const ParticleView<double> v{2, pos, vr, kind, mk, visc, nullptr};
+  const ParticleView<double> v{2, pos, vr, press, kind, mk, visc, nullptr};
   SphParams<double> p{};
   const double no_slip = 2 * 5.0 / (1000.0 * 1010.0);  // the wall takes the fluid's 5 Pa s
   for (double f : {0.0, 0.25, 1.0, 2.0}) {
@@ -25,7 +25,7 @@ TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
   // Fluid neighbours are untouched by f.
   const std::uint8_t both_fluid[2] = {kKindFluid, kKindFluid};
   const double visc2[2] = {5.0, 3.0};
-  const ParticleView<double> w{2, pos, vr, both_fluid, mk, visc2, nullptr};
+  const ParticleView<double> w{2, pos, vr, press, both_fluid, mk, visc2, nullptr};
   p.nn.visco_bound_factor = 0;
   EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(w, p, 0, 1, true)), 8.0 / (1000.0 * 1010.0));
 }
@@ -36,6 +36,7 @@ TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
 TEST(WallViscosity, HarmonicPairViscosity) {
   const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
   const VelRho<double> vr[2] = {{{1, 0, 0}, 1000}, {{0, 0, 0}, 1000}};
+  const double press[2] = {0, 0};
   const std::uint8_t kind[2] = {kKindFluid, kKindFluid};
   const std::uint16_t mk[2] = {0, 0};
   SphParams<double> p{};
@@ -43,7 +44,7 @@ TEST(WallViscosity, HarmonicPairViscosity) {
   const double r2 = 1000.0 * 1000.0;
   for (double contrast : {1.0, 10.0, 1e4, 1e8}) {
     const double visc[2] = {2.0, 2.0 * contrast};
-    const ParticleView<double> v{2, pos, vr, kind, mk, visc, nullptr};
+    const ParticleView<double> v{2, pos, vr, press, kind, mk, visc, nullptr};
     p.nn.pair_mean = kPairMeanArithmetic;
     EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, true)), 2.0 * (1 + contrast) / r2);
     p.nn.pair_mean = kPairMeanHarmonic;
@@ -56,6 +57,6 @@ TEST(WallViscosity, HarmonicPairViscosity) {
     EXPECT_LE(h, gm * (1 + 1e-12));  // harmonic <= geometric <= arithmetic
   }
   const double zero[2] = {0.0, 0.0};  // no viscosity at all: no NaN
-  const ParticleView<double> z{2, pos, vr, kind, mk, zero, nullptr};
+  const ParticleView<double> z{2, pos, vr, press, kind, mk, zero, nullptr};
   EXPECT_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(z, p, 0, 1, true)), 0.0);
 }
