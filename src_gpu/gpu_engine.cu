@@ -421,6 +421,9 @@ int gpu_device_count() {
 
 std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
   // Not compiled into the GPU kernels (step_bodies.h) until a device parity run is recorded.
+  if (setup.wall_plastic_factor >= 0)
+    throw RunError("ViscoBoundPlasticSlipLength runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
+                   "run with -cpu or set ViscoBoundFactor alone");
   if (setup.first_moment_correction())
     throw RunError("NNViscousFirstMoment 1 runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
                    "run with -cpu or set NNViscousFirstMoment 0");

@@ -69,6 +69,7 @@ struct Parameters {
   double visco = 0.1;        // alpha (artificial) or kinematic viscosity (laminar)
   double visco_bound_factor = 1;
   double visco_bound_slip_length = 0;  // ViscoBoundSlipLength (m, > 0): sets visco_bound_factor from dp (physics/wall_slip.h)
+  double visco_bound_plastic_slip_length = 0;  // ViscoBoundPlasticSlipLength (m, > 0): the plastic part of a Bingham wall stress
   int density_dt = 0;        // 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full
   double density_dt_value = 0.1;
   double coef_dt_min = 0.05;

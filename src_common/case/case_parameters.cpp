@@ -106,6 +106,7 @@ void ParamReader::parameter(const pugi::xml_node& n) {
   else if (key == "Visco") p_.visco = at_least(0, false);
   else if (key == "ViscoBoundFactor") p_.visco_bound_factor = at_least(0, false);
   else if (key == "ViscoBoundSlipLength") p_.visco_bound_slip_length = at_least(0, false);
+  else if (key == "ViscoBoundPlasticSlipLength") p_.visco_bound_plastic_slip_length = at_least(0, false);
   else if (key == "DensityDT")
     p_.density_dt = pick(0, 3, "0 (none), 1 (Molteni), 2 (Fourtakas), 3 (Fourtakas full)");
   else if (key == "DensityDTvalue") p_.density_dt_value = at_least(0, false);

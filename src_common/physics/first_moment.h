@@ -26,13 +26,13 @@ FIBERSPH_INL Vec3<Real> laminar_first_moment(unsigned i, const ParticleView<Real
                                              const SphParams<Real>& p, const Kernel& k) {
   Vec3<Real> m{0, 0, 0};
   const Real two_mu = Real(2) * v.visc[i];
+  const Real two_mu_wall = Real(2) * wall_viscosity(v, p, i, v.visc[i]);
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const bool fluid_j = v.fluid_nb(j);
     const Real r2 = Real(r2d);
     const Real mj = fluid_j ? p.massfluid : p.massbound;
-    const Real f = fluid_j ? Real(1) : p.nn.visco_bound_factor;
     // The operator's pair term with a's viscosity on both sides, applied to x_b - x_a (dxd = x_a - x_b).
-    m += laminar_viscous_pair(Real(-1) * vcast<Real>(dxd), k.fac(fsqrt(r2)), r2, mj, two_mu * f / (v.velrho[i].rho * v.velrho[j].rho),
+    m += laminar_viscous_pair(Real(-1) * vcast<Real>(dxd), k.fac(fsqrt(r2)), r2, mj, (fluid_j ? two_mu : two_mu_wall) / (v.velrho[i].rho * v.velrho[j].rho),
                               p.eta2);
   });
   return m;

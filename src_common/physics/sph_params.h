@@ -21,6 +21,8 @@ template <class Real> struct PhaseTable {
   HbpLaw<Real> law[kMaxPhases];
   signed char phase_of_mk[kMaxPhaseMk];  // -1: not a non-Newtonian fluid
   Real visco_bound_factor;
+  int plastic_wall;                      // 1: the plastic part of the wall stress takes plastic_wall_factor
+  Real plastic_wall_factor;              // ViscoBoundPlasticSlipLength's factor (physics/viscous_operator.h)
   int vgrad_correction;                  // 1: kernel-gradient corrected velocity gradient
   int pair_mean;                         // pair viscosity of the laminar form: kPairMean*
   int first_moment;                      // 1: first-moment correction of the laminar form (physics/first_moment.h)

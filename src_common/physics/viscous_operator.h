@@ -17,6 +17,18 @@ FIBERSPH_INL Vec3<Real> laminar_viscous_pair(Vec3<Real> du, Real fac, Real r2, R
   return (mj * mu_sum_over_rho2 * fac * r2 / (r2 + eta2)) * du;
 }
 
+// The viscosity a wall takes from fluid particle i, times the wall's factor: f mu_i; with
+// ViscoBoundPlasticSlipLength the plastic part mu_pl (the consistency, or mu_i where a cap is below
+// it) takes its own factor f_p and the yield part mu_i - mu_pl keeps f.
+template <class Real>
+FIBERSPH_INL Real wall_viscosity(const ParticleView<Real>& v, const SphParams<Real>& p, unsigned i, Real mui) {
+  const int ph = p.nn.plastic_wall ? p.nn.phase_of(true, v.mk[i]) : -1;
+  if (ph < 0) return mui * p.nn.visco_bound_factor;
+  const Real k = p.nn.law[ph].k;
+  const Real mupl = k < mui ? k : mui;
+  return (mui - mupl) * p.nn.visco_bound_factor + mupl * p.nn.plastic_wall_factor;
+}
+
 // (mu_a + mu_b)/(rho_a rho_b) of a pair for the laminar forms. A wall particle takes the
 // viscosity of the fluid particle it faces, and ViscoBoundFactor f scales the whole fluid-wall
 // term, as Visco * f does in DualSPHysics' laminar form: f = 0 is a free-slip wall, 1 no slip.
@@ -28,7 +40,7 @@ FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const Sp
     return Real(4) * (fluid_j ? p.visco : p.visco_bound) / (rhoi + rhoj);
   } else {
     const Real mui = v.visc[i];
-    if (!fluid_j) return Real(2) * mui * p.nn.visco_bound_factor / (rhoi * rhoj);
+    if (!fluid_j) return Real(2) * wall_viscosity(v, p, i, mui) / (rhoi * rhoj);
     const Real muj = v.visc[j];
     // Harmonic: 4 mu_a mu_b / (mu_a + mu_b), the flux-continuous pair value where mu jumps
     // (a yield surface); geometric 2 sqrt(mu_a mu_b) lies between it and the arithmetic sum; all

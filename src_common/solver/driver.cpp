@@ -175,7 +175,11 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
   if (s.visco_kind != kViscoArtificial)  // the walls' share of the viscous stress (physics/wall_slip.h)
     j["wall_viscosity"] = {{"visco_bound_factor", s.params.visco_bound_factor},
                            {"slip_length_m", s.params.visco_bound_slip_length > 0
-                                                 ? nlohmann::json(s.params.visco_bound_slip_length) : nlohmann::json(nullptr)}};
+                                                 ? nlohmann::json(s.params.visco_bound_slip_length) : nlohmann::json(nullptr)},
+                           {"plastic_factor", s.wall_plastic_factor >= 0 ? nlohmann::json(s.wall_plastic_factor) : nlohmann::json(nullptr)},
+                           {"plastic_slip_length_m", s.params.visco_bound_plastic_slip_length > 0
+                                                         ? nlohmann::json(s.params.visco_bound_plastic_slip_length)
+                                                         : nlohmann::json(nullptr)}};
   j["approximations"] = approx;
   if (s.has_fibres()) {
     nlohmann::json mks = nlohmann::json::array();

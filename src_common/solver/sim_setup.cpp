@@ -67,6 +67,27 @@ void hydrostatic_densities(SimSetup& s, int mode) {
   }
 }
 
+// ViscoBoundPlasticSlipLength b: the plastic part mu_pl of a Bingham fluid's wall stress gets the
+// Navier slip length b (factor 1.15 dp / (1.15 dp + b), physics/wall_slip.h), the yield part keeps
+// ViscoBoundFactor. A fixed factor on the whole stress stiffens the plastic part as 1/dp
+// (bench/results/lbox_resolution.md, session 8); this keeps both parts the same at every dp.
+void setup_plastic_wall(const CaseDef& c, SimSetup& s) {
+  const Parameters& p = c.params;
+  const int line = param_line(p, "ViscoBoundPlasticSlipLength");
+  if (s.visco_kind != kViscoNnLaminar)
+    throw CaseError(c.file, line, "parameter", "key",
+                    "ViscoBoundPlasticSlipLength splits a Bingham wall stress in the laminar form, but " +
+                        std::string(s.visco_kind == kViscoNnStress ? "NNViscousForm is stress" : "the case has no nnphases"),
+                    "nnphases with NNViscousForm laminar; ViscoBoundSlipLength for a Newtonian fluid");
+  for (const auto& l : s.phases)
+    if (l.n != 1)
+      throw CaseError(c.file, l.line, "HBP_n", "value",
+                      "ViscoBoundPlasticSlipLength (line " + std::to_string(line) + ") needs a Bingham law, whose plastic "
+                      "part is a viscosity; phase of mkfluid " + std::to_string(l.mkfluid) + " has HBP_n " + std::to_string(l.n),
+                      "HBP_n 1, or ViscoBoundFactor alone");
+  s.wall_plastic_factor = wall_factor_for_slip_length(s.dp, p.visco_bound_plastic_slip_length);
+}
+
 // Non-Newtonian phases and fibre-dependent viscosity (PHYSICS.md section 2): one law per fluid mk.
 void setup_rheology(const CaseDef& c, SimSetup& s) {
   const Parameters& p = c.params;
@@ -506,6 +527,7 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
                       "ViscoTreatment 3 (laminar) or nnphases, or ViscoBoundFactor instead");
     s.params.visco_bound_factor = wall_factor_for_slip_length(s.dp, p.visco_bound_slip_length);
   }
+  if (p.visco_bound_plastic_slip_length > 0) setup_plastic_wall(c, s);
   setup_fibres(c, s);
   check_implicit(c, s);
   // The largest physical viscosity the run can see; DtIni and the automatic DtMin must not exceed

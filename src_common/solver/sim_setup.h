@@ -55,6 +55,9 @@ struct SimSetup {
   bool has_fibres() const { return !fibres.empty(); }
   // NNViscousFirstMoment applies to the laminar non-Newtonian form only (physics/first_moment.h).
   bool first_moment_correction() const { return visco_kind == kViscoNnLaminar && params.nn_viscous_first_moment != 0; }
+  // ViscoBoundPlasticSlipLength: the wall factor of the plastic part of a Bingham wall stress; -1: none
+  // (the whole stress takes ViscoBoundFactor, physics/viscous_operator.h wall_viscosity).
+  double wall_plastic_factor = -1;
   DomainBox domain{};
   std::vector<MotionObject> motions;
   // Initial state, boundary particles first.

@@ -27,6 +27,8 @@ template <class Real> SphParams<Real> sph_params_from_setup(const SimSetup& s) {
     p.nn.phase_of_mk[l.mkfluid] = static_cast<signed char>(i);
   }
   p.nn.visco_bound_factor = Real(s.params.visco_bound_factor);
+  p.nn.plastic_wall = s.wall_plastic_factor >= 0;
+  p.nn.plastic_wall_factor = Real(s.wall_plastic_factor);
   p.nn.vgrad_correction = s.params.velocity_gradient_correction;
   p.nn.pair_mean = s.params.nn_viscosity_mean == "harmonic"    ? kPairMeanHarmonic
                     : s.params.nn_viscosity_mean == "geometric" ? kPairMeanGeometric

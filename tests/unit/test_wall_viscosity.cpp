@@ -30,6 +30,39 @@ TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
   EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(w, p, 0, 1, true)), 8.0 / (1000.0 * 1010.0));
 }
 
+// ViscoBoundPlasticSlipLength: the wall's plastic part (the phase's consistency k) takes its own
+// factor f_p, the yield part mu_i - k keeps f; a particle whose viscosity a cap holds below k is all
+// plastic; off, or for a fluid of no phase, the whole term takes f.
+TEST(WallViscosity, PlasticFactorScalesOnlyThePlasticPart) {
+  const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
+  const VelRho<double> vr[2] = {{{1, 0, 0}, 1000}, {{0, 0, 0}, 1010}};
+  const double press[2] = {0, 0};
+  const std::uint8_t kind[2] = {kKindFluid, kKindFixedBound};
+  const std::uint16_t mk[2] = {3, 0};
+  SphParams<double> p{};
+  for (int m = 0; m < kMaxPhaseMk; ++m) p.nn.phase_of_mk[m] = -1;
+  p.nn.phase_of_mk[3] = 0;
+  p.nn.law[0] = HbpLaw<double>{1.5, 1, 440, 100, 0};  // k = 1.5 Pa s
+  p.nn.visco_bound_factor = 0.1;
+  const double rr = 1000.0 * 1010.0;
+  const double visc[2] = {101.5, 0.0};  // yield part 100 Pa s
+  const ParticleView<double> v{2, pos, vr, press, kind, mk, visc, nullptr};
+  const double whole = 2 * 0.1 * 101.5 / rr;
+  EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, false)), whole);  // off
+  p.nn.plastic_wall = 1;
+  p.nn.plastic_wall_factor = 0.1;  // the same factor: the same term
+  EXPECT_NEAR((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, false)), whole, 1e-15 * whole);
+  p.nn.plastic_wall_factor = 0.625;
+  EXPECT_NEAR((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(v, p, 0, 1, false)), 2 * (0.1 * 100 + 0.625 * 1.5) / rr,
+              1e-15 * whole);
+  const double capped[2] = {1.2, 0.0};  // below k: all plastic
+  const ParticleView<double> c{2, pos, vr, press, kind, mk, capped, nullptr};
+  EXPECT_NEAR((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(c, p, 0, 1, false)), 2 * 0.625 * 1.2 / rr, 1e-15 * whole);
+  const std::uint16_t no_phase[2] = {5, 0};
+  const ParticleView<double> n{2, pos, vr, press, kind, no_phase, visc, nullptr};
+  EXPECT_DOUBLE_EQ((laminar_mu_sum_over_rho2<double, kViscoNnLaminar>(n, p, 0, 1, false)), whole);
+}
+
 // NNViscosityMean: the harmonic pair viscosity 4 mu_a mu_b / (mu_a + mu_b) equals the arithmetic
 // mu_a + mu_b for equal viscosities, and across a contrast is set by the smaller one (a sheared
 // particle next to a plug shears at its own viscosity), as series conduction across a jump.

@@ -2,7 +2,8 @@
 // flow between plates 1 mm apart (xml_cases/poiseuille2d_Def.xml, nu 1e-6, g 1e-4, dp 1e-5) with a
 // slip length b = 0.2 mm has u(z) = g/(2 nu) (z (L - z) + b L): the fitted slip length and the
 // centre velocity match it. Implicit viscosity reaches the steady state (2 s, 20 viscous times)
-// in about 900 steps.
+// in about 900 steps. ViscoBoundPlasticSlipLength gives the same slip for the fluid as a Bingham
+// phase with no yield stress (all plastic).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,15 +29,22 @@ std::string slip_case(const std::string& wall) {
                       R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="ViscoImplicit" value="1" />)"}});
 }
 
-}  // namespace
+// The same fluid as a Bingham phase of no yield stress (k = rho nu), all of it plastic.
+std::string plastic_case(const std::string& wall, const std::string& hbp_n = "1") {
+  return test::edit(slip_case(wall),
+                    {{"    </execution>", "        <special><nnphases><phase mkfluid=\"0\"><rhop value=\"1000\" /><visco value=\"1e-6\" />"
+                                         "<tau_yield value=\"0\" /><HBP_m value=\"100\" /><HBP_n value=\"" + hbp_n +
+                                         "\" /></phase></nnphases></special>\n    </execution>"}});
+}
 
-TEST(Validation, WallSlipLengthGivesNavierSlipPoiseuille) {
-  const std::string wall = "<parameter key=\"ViscoBoundSlipLength\" value=\"" + std::to_string(kB) + "\" />";
-  const test::ExtremeRun r = test::run_file(test::write_case(slip_case(wall), "wall_slip"), RunOverrides{});
+// Runs the case and checks the fitted slip length and centre velocity against Navier's; factor_key:
+// where run.json reports the factor the slip length set.
+void expect_navier_slip(const std::string& xml, const std::string& name, const char* factor_key) {
+  const test::ExtremeRun r = test::run_file(test::write_case(xml, name), RunOverrides{});
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   const double dp = r.setup.dp;
-  EXPECT_NEAR(r.json.at("wall_viscosity").at("visco_bound_factor").get<double>(), 1.15 * dp / (1.15 * dp + kB), 1e-12);
-  EXPECT_DOUBLE_EQ(r.json.at("wall_viscosity").at("slip_length_m").get<double>(), kB);
+  const double factor = r.json.at("wall_viscosity").at(factor_key).get<double>();
+  EXPECT_NEAR(factor, 1.15 * dp / (1.15 * dp + kB), 1e-12);
 
   // Layer means of u_x in the last snapshot, at z = k dp; A from u + g/(2 nu) (z - L/2)^2 (the curvature is the body force's).
   const Snapshot& s = r.snaps.back();
@@ -47,10 +55,40 @@ TEST(Validation, WallSlipLengthGivesNavierSlipPoiseuille) {
   a /= double(prof.size());
   const double u_wall = a - kG / (2 * kNu) * kL * kL / 4, b = u_wall / (kG * kL / (2 * kNu));
   const double centre = kG / (2 * kNu) * (kL * kL / 4 + kB * kL);
-  std::printf("wall slip: dp %g, factor %.4f: slip length %.4e m (asked %.1e), centre %.5e m/s (Navier %.5e)\n", dp,
-              r.json.at("wall_viscosity").at("visco_bound_factor").get<double>(), b, kB, a, centre);
+  std::printf("%s: dp %g, factor %.4f: slip length %.4e m (asked %.1e), centre %.5e m/s (Navier %.5e)\n", name.c_str(), dp,
+              factor, b, kB, a, centre);
   EXPECT_NEAR(b / kB, 1.0, 0.03);
   EXPECT_NEAR(a / centre, 1.0, 0.015);  // b's error times b L / (L^2 / 4 + b L) = 0.44
+}
+
+}  // namespace
+
+TEST(Validation, WallSlipLengthGivesNavierSlipPoiseuille) {
+  const std::string wall = "<parameter key=\"ViscoBoundSlipLength\" value=\"" + std::to_string(kB) + "\" />";
+  expect_navier_slip(slip_case(wall), "wall_slip", "visco_bound_factor");
+  RunOverrides one_step;
+  one_step.max_steps = 1;
+  const test::ExtremeRun r = test::run_file(test::write_case(slip_case(wall), "wall_slip_json"), one_step);
+  EXPECT_DOUBLE_EQ(r.json.at("wall_viscosity").at("slip_length_m").get<double>(), kB);
+}
+
+// ViscoBoundPlasticSlipLength on a fluid that is all plastic is the same Navier slip.
+TEST(Validation, PlasticWallSlipLengthGivesNavierSlipPoiseuille) {
+  const std::string wall = "<parameter key=\"ViscoBoundPlasticSlipLength\" value=\"" + std::to_string(kB) + "\" />";
+  expect_navier_slip(plastic_case(wall), "plastic_wall_slip", "plastic_factor");
+}
+
+TEST(Validation, PlasticWallSlipLengthRefusedWithoutABinghamLaminarPhase) {
+  const std::string wall = "<parameter key=\"ViscoBoundPlasticSlipLength\" value=\"2e-4\" />";
+  const std::string m1 = test::refusal_of(test::write_case(slip_case(wall), "plastic_wall_newtonian"), RunOverrides{});
+  EXPECT_NE(m1.find("the case has no nnphases"), std::string::npos) << m1;
+  const std::string m2 = test::refusal_of(test::write_case(plastic_case(wall, "0.5"), "plastic_wall_hb"), RunOverrides{});
+  EXPECT_NE(m2.find("needs a Bingham law"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("HBP_n"), std::string::npos) << m2;
+  const std::string stress = test::edit(plastic_case(wall), {{wall, wall + "<parameter key=\"NNViscousForm\" value=\"stress\" />"}});
+  const std::string m3 = test::refusal_of(test::write_case(stress, "plastic_wall_stress"), RunOverrides{});
+  EXPECT_NE(m3.find("NNViscousForm is stress"), std::string::npos) << m3;
+  for (const std::string& m : {m1, m2, m3}) EXPECT_EQ(m.find(":0:"), std::string::npos) << m;  // names a line
 }
 
 TEST(Validation, WallSlipLengthRefusedWithFactorOrArtificialViscosity) {

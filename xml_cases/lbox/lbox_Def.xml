@@ -39,9 +39,12 @@
      Result at dp 0.01 (2026-12-14, 7.1 k particles, about 5 minutes on one core): the front peaks at
      0.44 m/s and stands at 28.6 cm at 0.6 s (0.004 m/s); beyond the gate the 1 cm side-wall bands have
      a_yy 0.12 and a_xx 0.70 > centre 0.56, centre lambda_max 0.56. The experiment's front is at 32 cm:
-     with these assumptions the gel stops 3.4 cm short (26.9, 27.3, 28.6 cm at dp 0.015, 0.0125, 0.01:
-     bench/results/lbox_resolution.md). Until 2026-12-14 the gate was drawn over the tank's floor and
-     side walls and lifted them with it (holes that held the gel back by 3-5 cm and, at 1 M particles,
+     with these assumptions the gel stops 3.4 cm short (26.9, 27.3, 28.6, 28.7, 28.9 cm at dp 0.015,
+     0.0125, 0.01, 0.0075, 0.005; 25.6 cm at 1.1 M particles, dp 0.0016, because
+     ViscoBoundFactor stiffens the plastic part of the wall stress as 1/dp: bench/results/lbox_resolution.md;
+     ViscoBoundPlasticSlipLength 0.1035 would keep that part the same at every dp, CPU engine only
+     for now). With free-slip walls (ViscoBoundFactor 0) it runs to 38 cm. Until 2026-12-14 the gate
+     was drawn over the tank's floor and side walls and lifted them with it (holes that held the gel back by 3-5 cm and, at 1 M particles,
      let 6066 particles fall out); the tank is now drawn again after the gate.
      The study of reservoir, gate speed and wall slip (bench/results/lbox_param_study.md) was made at
      m = 1 s with the arithmetic pair viscosity and is out of date.
