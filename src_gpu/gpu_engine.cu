@@ -420,7 +420,7 @@ int gpu_device_count() {
 }
 
 std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
-  // Not compiled into the GPU kernels (step_bodies.h) until a device parity run is recorded.
+  // Refused until a device parity run is recorded (the plastic wall is compiled in; the first moment is not).
   if (setup.wall_plastic_factor >= 0)
     throw RunError("ViscoBoundPlasticSlipLength runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
                    "run with -cpu or set ViscoBoundFactor alone");

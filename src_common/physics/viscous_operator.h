@@ -31,7 +31,8 @@ FIBERSPH_INL Real wall_viscosity(const ParticleView<Real>& v, const SphParams<Re
 
 // (mu_a + mu_b)/(rho_a rho_b) of a pair for the laminar forms. A wall particle takes the
 // viscosity of the fluid particle it faces, and ViscoBoundFactor f scales the whole fluid-wall
-// term, as Visco * f does in DualSPHysics' laminar form: f = 0 is a free-slip wall, 1 no slip.
+// term (wall_viscosity, above), as Visco * f does in DualSPHysics' laminar form: f = 0 is a
+// free-slip wall, 1 no slip.
 // rhoi, rhoj: the densities of the pair (a caller that has loaded them passes them on).
 template <class Real, int Visco>
 FIBERSPH_INL Real laminar_mu_sum_over_rho2(const ParticleView<Real>& v, const SphParams<Real>& p, unsigned i, unsigned j,

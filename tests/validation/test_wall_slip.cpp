@@ -37,14 +37,15 @@ std::string plastic_case(const std::string& wall, const std::string& hbp_n = "1"
                                          "\" /></phase></nnphases></special>\n    </execution>"}});
 }
 
-// Runs the case and checks the fitted slip length and centre velocity against Navier's; factor_key:
-// where run.json reports the factor the slip length set.
-void expect_navier_slip(const std::string& xml, const std::string& name, const char* factor_key) {
+// Runs the case and checks the fitted slip length and centre velocity against Navier's; factor_key,
+// length_key: where run.json reports the factor the slip length set, and the slip length itself.
+void expect_navier_slip(const std::string& xml, const std::string& name, const char* factor_key, const char* length_key) {
   const test::ExtremeRun r = test::run_file(test::write_case(xml, name), RunOverrides{});
   ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
   const double dp = r.setup.dp;
   const double factor = r.json.at("wall_viscosity").at(factor_key).get<double>();
   EXPECT_NEAR(factor, 1.15 * dp / (1.15 * dp + kB), 1e-12);
+  EXPECT_DOUBLE_EQ(r.json.at("wall_viscosity").at(length_key).get<double>(), kB);
 
   // Layer means of u_x in the last snapshot, at z = k dp; A from u + g/(2 nu) (z - L/2)^2 (the curvature is the body force's).
   const Snapshot& s = r.snaps.back();
@@ -65,17 +66,13 @@ void expect_navier_slip(const std::string& xml, const std::string& name, const c
 
 TEST(Validation, WallSlipLengthGivesNavierSlipPoiseuille) {
   const std::string wall = "<parameter key=\"ViscoBoundSlipLength\" value=\"" + std::to_string(kB) + "\" />";
-  expect_navier_slip(slip_case(wall), "wall_slip", "visco_bound_factor");
-  RunOverrides one_step;
-  one_step.max_steps = 1;
-  const test::ExtremeRun r = test::run_file(test::write_case(slip_case(wall), "wall_slip_json"), one_step);
-  EXPECT_DOUBLE_EQ(r.json.at("wall_viscosity").at("slip_length_m").get<double>(), kB);
+  expect_navier_slip(slip_case(wall), "wall_slip", "visco_bound_factor", "slip_length_m");
 }
 
 // ViscoBoundPlasticSlipLength on a fluid that is all plastic is the same Navier slip.
 TEST(Validation, PlasticWallSlipLengthGivesNavierSlipPoiseuille) {
   const std::string wall = "<parameter key=\"ViscoBoundPlasticSlipLength\" value=\"" + std::to_string(kB) + "\" />";
-  expect_navier_slip(plastic_case(wall), "plastic_wall_slip", "plastic_factor");
+  expect_navier_slip(plastic_case(wall), "plastic_wall_slip", "plastic_factor", "plastic_slip_length_m");
 }
 
 TEST(Validation, PlasticWallSlipLengthRefusedWithoutABinghamLaminarPhase) {
