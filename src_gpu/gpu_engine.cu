@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 
 #include "core/error.h"
 #include "device_buffer.cuh"
@@ -420,8 +421,11 @@ int gpu_device_count() {
 }
 
 std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
-  // Refused until a device parity run is recorded (the plastic wall is compiled in; the first moment is not).
-  if (setup.wall_plastic_factor >= 0)
+  // Refused until a device parity run is recorded. The plastic wall is compiled in: the parity
+  // scripts (bench/gpu_check.sh, bench/plastic_wall_parity.sh) run it with FIBERSPH_GPU_TRIAL=1.
+  // The first moment is not compiled in.
+  const char* trial = std::getenv("FIBERSPH_GPU_TRIAL");
+  if (setup.wall_plastic_factor >= 0 && !(trial && std::string(trial) == "1"))
     throw RunError("ViscoBoundPlasticSlipLength runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
                    "run with -cpu or set ViscoBoundFactor alone");
   if (setup.first_moment_correction())
