@@ -98,70 +98,121 @@ FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell
 // absolute coordinate enters and the error stays ~1e-7 of the cell size anywhere in the domain.
 // Along x the offset comes from the neighbour's cell index (a row of cells is one range).
 // Only pairs within r2 < support2 (j != i) reach f; f may read pc[j] again (the kind in its cell
-// word, ParticleView::kind_nb): the compiler reuses the load the distance made. They are first collected per row of cells
-// and then handed to f in order: on the GPU the threads of a warp then run f together on real
-// neighbours, instead of each idling through the 3/4 of candidates outside the support.
-template <class F>
+// word, ParticleView::kind_nb): the compiler reuses the load the distance made.
+// Two savings, neither of which changes a result bit (same pairs, same order, same arithmetic):
+// - each row of cells is cut to the chord of the support sphere: a row whose nearest point is
+//   beyond the support is skipped, the others lose the cells outside the sphere's x extent;
+// - in-support pairs are collected per plane of cells (one dz) and then handed to f in order: on
+//   the GPU the threads of a warp then run f together on real neighbours, instead of each idling
+//   through the candidates outside the support, and over a plane their counts differ less than
+//   over a row. An entry keeps its row (dy) in the top bits of j: at most kMaxNeighbourIndex.
+//   The CPU hands each pair over at once (same order, same result).
+constexpr unsigned kRowShift = 29;
+constexpr unsigned kMaxNeighbourIndex = (1u << kRowShift) - 1;  // particles, and 2 reach + 1 <= 8
+#ifdef __CUDA_ARCH__
+constexpr bool kBufferPairs = true;
+#else
+constexpr bool kBufferPairs = false;  // the host may ask for the buffer (a test of the device's path)
+#endif
+template <bool Buffered = kBufferPairs, class F>
 FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                          const CellPos* pc, unsigned i, float support2, F&& f) {
   const CellPos pi = pc[i];
   const unsigned ci = pi.cell(), nxy = unsigned(g.n[0]) * unsigned(g.n[1]);
   const int c0[3] = {int(ci % unsigned(g.n[0])), int((ci / unsigned(g.n[0])) % unsigned(g.n[1])), int(ci / nxy)};
   const float sx = float(g.cell_size(0)), sy = float(g.cell_size(1)), sz = float(g.cell_size(2));
-  constexpr int kBuf = 32;
+  const int hi[3] = {g.span(0), g.span(1), g.span(2)}, lo[3] = {-hi[0], -hi[1], -hi[2]};
+  // The cut keeps a relative margin of 1e-4 on support2, far above the float error (~1e-7) of
+  // the distances it bounds, so no pair that the exact test accepts is cut.
+  const float reach2 = support2 * 1.0001f;
+  // Nearest distance along an axis from the particle (at r in its cell of size s) to the cells
+  // at offset d: the particle's cell-relative coordinate lies in [0, s) (clamped particles at
+  // the grid's edge lie further out, so the bound still holds).
+  const auto gap = [](int d, float r, float s) {
+    const float e = d > 0 ? float(d) * s - r : (d < 0 ? r - float(d + 1) * s : 0.f);
+    return e > 0 ? e : 0.f;
+  };
+  constexpr int kBuf = 64;
   unsigned buf[kBuf];
   int nbuf = 0;
-  float oy = 0, oz = 0;
-  const auto dist = [&](const CellPos& pj, unsigned base) {
+  int cz = 0;
+  float oz = 0;
+  const auto dist = [&](const CellPos& pj, unsigned base, float oy) {
     return Vec3<float>{pi.x - pj.x + float(int(base - pj.cell())) * sx, oy - pj.y, oz - pj.z};
   };
-  const auto flush = [&](unsigned base) {
+  const auto wrap_y = [&](int cy) { return cy < 0 ? cy + g.n[1] : (cy >= g.n[1] ? cy - g.n[1] : cy); };
+  // base - cell_j is the x cell offset c_i - c_j of a neighbour in row dy of the current plane.
+  const auto flush = [&]() {
     for (int k = 0; k < nbuf; ++k) {
-      const Vec3<float> d = dist(pc[buf[k]], base);
-      f(buf[k], d, d.x * d.x + d.y * d.y + d.z * d.z);
+      const unsigned j = buf[k] & kMaxNeighbourIndex;
+      const int dy = int(buf[k] >> kRowShift) + lo[1];
+      const unsigned base = unsigned(c0[0]) + g.index(0, wrap_y(c0[1] + dy), cz);
+      const Vec3<float> d = dist(pc[j], base, pi.y - float(dy) * sy);
+      f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
     }
     nbuf = 0;
   };
-  // Candidates j in [b, e); base - cell_j is the x cell offset c_i - c_j.
-  const auto scan = [&](unsigned b, unsigned e, unsigned base) {
+  // Candidates j in [b, e) of row dy, x offsets from base.
+  const auto scan = [&](unsigned b, unsigned e, unsigned base, int dy) {
+    const float oy = pi.y - float(dy) * sy;
+    const unsigned tag = unsigned(dy - lo[1]) << kRowShift;
     for (unsigned j = b; j < e; ++j) {
-      const Vec3<float> d = dist(pc[j], base);
-      if (d.x * d.x + d.y * d.y + d.z * d.z < support2 && j != i) {
-        buf[nbuf++] = j;
-        if (nbuf == kBuf) flush(base);
+      const Vec3<float> d = dist(pc[j], base, oy);
+      const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
+      if (r2 < support2 && j != i) {
+        if constexpr (Buffered) {
+          buf[nbuf++] = j | tag;
+          if (nbuf == kBuf) flush();
+        } else {
+          f(j, d, r2);  // no warp to keep together on the CPU: the same pairs in the same order, at once
+        }
       }
     }
-    flush(base);
   };
-  const int hi[3] = {g.span(0), g.span(1), g.span(2)}, lo[3] = {-hi[0], -hi[1], -hi[2]};
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
-    int cz = c0[2] + dz;
+    const float ez = gap(dz, pi.z, sz);
+    if (ez * ez >= reach2) continue;
+    cz = c0[2] + dz;
     if (cz < 0 || cz >= g.n[2]) {
       if (!g.periodic[2]) continue;
       cz = cz < 0 ? cz + g.n[2] : cz - g.n[2];
     }
     oz = pi.z - float(dz) * sz;
     for (int dy = lo[1]; dy <= hi[1]; ++dy) {
+      const float ey = gap(dy, pi.y, sy), rem = reach2 - ez * ez - ey * ey;
+      if (rem <= 0) continue;
       int cy = c0[1] + dy;
-      if (cy < 0 || cy >= g.n[1]) {
-        if (!g.periodic[1]) continue;
-        cy = cy < 0 ? cy + g.n[1] : cy - g.n[1];
-      }
-      oy = pi.y - float(dy) * sy;
-      const int xlo = c0[0] + lo[0], xhi = c0[0] + hi[0];
+      if ((cy < 0 || cy >= g.n[1]) && !g.periodic[1]) continue;
+      cy = wrap_y(cy);
+      // The x cells that the chord of half-length sqrt(rem) touches.
+      const float ext = sqrtf(rem);
+      int xl = int(floorf((pi.x - ext) / sx)), xh = int(floorf((pi.x + ext) / sx));
+      xl = xl < lo[0] ? lo[0] : xl;
+      xh = xh > hi[0] ? hi[0] : xh;
+      const int xlo = c0[0] + xl, xhi = c0[0] + xh;
       const unsigned row = g.index(0, cy, cz);
       if (!g.periodic[0] || (xlo >= 0 && xhi < g.n[0])) {
         const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
-        scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row);
+        if (a0 <= a1) scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row, dy);
         continue;
       }
-      for (int dx = lo[0]; dx <= hi[0]; ++dx) {  // the row wraps: cell by cell, images one period away
+      // The row wraps: cell by cell, images one period away, each cell's pairs handed over at once
+      // (their x offset is the cell's, not the row's).
+      flush();
+      for (int dx = xl; dx <= xh; ++dx) {
         int cx = c0[0] + dx;
         if (cx < 0 || cx >= g.n[0]) cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
         const unsigned c = row + unsigned(cx);
-        scan(cell_begin[c], cell_end[c], c - unsigned(dx));
+        const unsigned base = c - unsigned(dx);
+        const float oy = pi.y - float(dy) * sy;
+        for (unsigned j = cell_begin[c]; j < cell_end[c]; ++j) {
+          const Vec3<float> d = dist(pc[j], base, oy);
+          const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
+          if (r2 < support2 && j != i) f(j, d, r2);
+        }
       }
     }
+    flush();
   }
 }
 

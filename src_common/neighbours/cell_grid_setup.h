@@ -11,12 +11,12 @@
 
 namespace fsph {
 
-// Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1 or 2, a benchmark knob),
+// Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1, 2 or 3, a benchmark knob),
 // default 2 (cells of h): 30 % faster on the GPU, 13 % on the CPU (bench/results). A periodic
 // axis too short for 2 reach + 1 cells falls back to reach 1.
 inline int cell_reach_setting() {
   const char* v = std::getenv("FIBERSPH_CELL_REACH");
-  if (v && std::string(v) == "1") return 1;
+  if (v && (std::string(v) == "1" || std::string(v) == "3")) return v[0] - '0';
   return 2;
 }
 

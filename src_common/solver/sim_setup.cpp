@@ -15,6 +15,7 @@
 #include "physics/rheology.h"
 #include "physics/sph_params.h"
 #include "physics/wall_slip.h"
+#include "neighbours/cell_grid.h"
 #include "particles/particle_view.h"
 
 namespace fsph {
@@ -459,6 +460,9 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
 
   // Initial state from the generator (boundary first, as generated).
   const std::size_t n = g.pos.size();
+  if (n > kMaxNeighbourIndex)  // the neighbour loop keeps a row tag above the index (neighbours/cell_grid.h)
+    throw RunError(c.file + ": the case generates " + std::to_string(n) + " particles; at most " +
+                   std::to_string(kMaxNeighbourIndex) + " are supported: raise dp");
   s.pos = g.pos;
   s.mk = g.mk;
   s.kind = g.kind;

@@ -1,11 +1,14 @@
 // The single-precision neighbour loop (cell-relative float positions) finds the same pairs at
-// the same distances as the double one, across periods, at grid edges and far from the origin.
+// the same distances as the double one, across periods, at grid edges and far from the origin;
+// its device form (pairs buffered per plane of cells) hands over the very same pairs in the same
+// order as its host form.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <map>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -100,20 +103,64 @@ std::vector<Vec3d> random_in(const DomainBox& d, int n, int dim, unsigned seed, 
 TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleFarFromOrigin) {
   // 1 km from the origin, where absolute float positions would be off by 3e-5 m (h / 100).
   const DomainBox d{{1000, 2000, -500}, {1000.06, 2000.05, -499.96}, {0, 0, 0}};
-  for (int reach : {1, 2}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 7));
+  for (int reach : {1, 2, 3}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 7));
 }
 
 TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleAcrossPeriods) {
   const DomainBox d{{-0.03, 0, 0.2}, {0.03, 0.04, 0.25}, {1, 1, 0}};
-  for (int reach : {1, 2}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 11));
+  for (int reach : {1, 2, 3}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 11));
   const DomainBox d2{{5, 0, 0}, {5.05, 0, 0.04}, {1, 0, 1}};
-  for (int reach : {1, 2}) expect_same_pairs(d2, 0.004, 2, reach, random_in(d2, 800, 2, 13));
+  for (int reach : {1, 2, 3}) expect_same_pairs(d2, 0.004, 2, reach, random_in(d2, 800, 2, 13));
 }
 
 TEST(NeighbourLoop, FloatCellRelativeMatchesDoubleOutsideTheGrid) {
   // Particles beyond the domain are clamped into the edge cells by both loops.
   const DomainBox d{{0, 0, 0}, {0.05, 0.05, 0.05}, {0, 0, 0}};
-  expect_same_pairs(d, 0.005, 3, 2, random_in(d, 1500, 3, 17, 0.05));
+  for (int reach : {2, 3}) expect_same_pairs(d, 0.005, 3, reach, random_in(d, 1500, 3, 17, 0.05));
+}
+
+namespace {
+struct Pair {
+  unsigned j;
+  Vec3<float> d;
+  float r2;
+};
+std::vector<Pair> pairs_of(const CellGrid& g, const Sorted& s, unsigned i, float support2, bool buffered) {
+  std::vector<Pair> out;
+  const auto f = [&](unsigned j, const Vec3<float>& d, float r2) { out.push_back({j, d, r2}); };
+  if (buffered)
+    for_each_neighbour_rel<true>(g, s.begin.data(), s.end.data(), s.pc.data(), i, support2, f);
+  else
+    for_each_neighbour_rel<false>(g, s.begin.data(), s.end.data(), s.pc.data(), i, support2, f);
+  return out;
+}
+}  // namespace
+
+// Dense enough (about 300 neighbours, over 64 in a plane of cells) that the buffer fills mid-plane.
+TEST(NeighbourLoop, BufferedPairsAreTheHostsPairsInTheSameOrder) {
+  const DomainBox open{{0, 0, 0}, {0.05, 0.04, 0.03}, {0, 0, 0}};
+  const DomainBox periodic{{0, 0, 0}, {0.05, 0.04, 0.03}, {1, 1, 1}};
+  const DomainBox flat{{0, 0, 0}, {0.06, 0, 0.03}, {1, 0, 0}};
+  for (const auto& [d, dim, n] : {std::tuple{open, 3, 12000}, std::tuple{periodic, 3, 12000}, std::tuple{flat, 2, 2500}})
+    for (int reach : {1, 2, 3}) {
+      const double h = 0.005;
+      const CellGrid g = make_cell_grid(d, h, dim, reach);
+      const Sorted s = sort_into(g, random_in(d, n, dim, 23, 0.02));
+      std::size_t most = 0;
+      for (unsigned i = 0; i < s.pos.size(); i += 7) {
+        const auto a = pairs_of(g, s, i, float(4 * h * h), false), b = pairs_of(g, s, i, float(4 * h * h), true);
+        ASSERT_EQ(a.size(), b.size()) << "particle " << i << " reach " << reach;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          ASSERT_EQ(a[k].j, b[k].j) << "particle " << i << " pair " << k;
+          EXPECT_EQ(a[k].d.x, b[k].d.x);
+          EXPECT_EQ(a[k].d.y, b[k].d.y);
+          EXPECT_EQ(a[k].d.z, b[k].d.z);
+          EXPECT_EQ(a[k].r2, b[k].r2);
+        }
+        most = std::max(most, a.size());
+      }
+      EXPECT_GT(most, dim == 3 ? 200u : 60u) << "reach " << reach;  // the buffer filled and flushed mid-plane
+    }
 }
 
 TEST(NeighbourLoop, KindRidesInTheCellWord) {

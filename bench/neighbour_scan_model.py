@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Counts what one warp of the GPU neighbour loop does per particle (bench/results/gpu_neighbour_cut.md).
+
+A lattice of spacing dp = 1 (jittered by 0.05), h = sqrt(3) (the 3-D dam break), support 2h,
+particles sorted by cell as the engines sort them. For warps of 32 consecutive interior particles:
+- scan: candidates the warp steps through in lockstep (the most any of its threads has, row by row),
+  with whole rows of 2 reach + 1 cells, and with rows cut to the support sphere's chord;
+- pairs: in-support pairs the warp runs the pair body for in lockstep when the buffer is handed over
+  after every row, and after every plane of rows; and the mean a thread really has.
+  python3 bench/neighbour_scan_model.py [warps]
+"""
+import sys
+
+import numpy as np
+
+H, S = np.sqrt(3.0), 2 * np.sqrt(3.0)
+
+
+def model(reach, warps, n=36):
+    g = np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) + 0.513
+    g = g + np.random.default_rng(1).normal(0, 0.05, g.shape)
+    cs = S / reach
+    c = np.floor(g / cs).astype(int)
+    nc = c.max(0) + 1
+    key = c[:, 0] + nc[0] * (c[:, 1] + nc[1] * c[:, 2])
+    order = np.lexsort((g[:, 0], g[:, 1], g[:, 2], key))
+    p, cc = g[order], c[order]
+    start = np.concatenate([[0], np.cumsum(np.bincount(key[order], minlength=nc.prod()))])
+    inner = np.nonzero(np.all((cc >= reach + 1) & (cc < nc - reach - 1), axis=1))[0]
+    inner = inner[: len(inner) // 32 * 32][: 32 * warps]
+
+    def gap(d, r):
+        return 0.0 if d == 0 else (d * cs - r if d > 0 else r - (d + 1) * cs)
+
+    tot = np.zeros(5)  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs
+    for w in range(0, len(inner), 32):
+        ws = inner[w: w + 32]
+        for dz in range(-reach, reach + 1):
+            plane = np.zeros(len(ws))
+            for dy in range(-reach, reach + 1):
+                full, cut, ins = [], [], []
+                for i in ws:
+                    ci, f = cc[i], p[i] - cc[i] * cs
+                    base = nc[0] * (ci[1] + dy + nc[1] * (ci[2] + dz))
+                    a, b = start[ci[0] - reach + base], start[ci[0] + reach + base + 1]
+                    full.append(b - a)
+                    d = p[a:b] - p[i]
+                    ins.append(int(((d * d).sum(1) < S * S).sum()) - (1 if dy == 0 and dz == 0 else 0))
+                    rem = S * S - gap(dy, f[1]) ** 2 - gap(dz, f[2]) ** 2
+                    if rem <= 0:
+                        cut.append(0)
+                        continue
+                    e = np.sqrt(rem)
+                    lo = max(-reach, int(np.floor((f[0] - e) / cs)))
+                    hi = min(reach, int(np.floor((f[0] + e) / cs)))
+                    cut.append(start[ci[0] + hi + base + 1] - start[ci[0] + lo + base])
+                tot[:3] += [max(full), max(cut), max(ins)]
+                plane += ins
+                tot[4] += np.mean(ins)
+            tot[3] += plane.max()
+    return tot / (len(inner) // 32)
+
+
+if __name__ == "__main__":
+    warps = int(sys.argv[1]) if len(sys.argv) > 1 else 150
+    print("reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean")
+    for reach in (2, 3):
+        r = model(reach, warps)
+        print(f"{reach},{2 / reach:.3f}," + ",".join(f"{x:.0f}" for x in r))
