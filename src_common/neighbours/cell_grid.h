@@ -152,15 +152,16 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
     }
     nbuf = 0;
   };
-  // Candidates j in [b, e) of row dy, x offsets from base.
-  const auto scan = [&](unsigned b, unsigned e, unsigned base, int dy) {
+  // Candidates j in [b, e) of row dy, x offsets from base. Direct: handed over at once (a cell of
+  // a wrapped row, whose x offset is the cell's, not the row's that flush() derives).
+  const auto scan = [&](unsigned b, unsigned e, unsigned base, int dy, bool direct) {
     const float oy = pi.y - float(dy) * sy;
     const unsigned tag = unsigned(dy - lo[1]) << kRowShift;
     for (unsigned j = b; j < e; ++j) {
       const Vec3<float> d = dist(pc[j], base, oy);
       const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
       if (r2 < support2 && j != i) {
-        if constexpr (Buffered) {
+        if (Buffered && !direct) {
           buf[nbuf++] = j | tag;
           if (nbuf == kBuf) flush();
         } else {
@@ -193,23 +194,16 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       const unsigned row = g.index(0, cy, cz);
       if (!g.periodic[0] || (xlo >= 0 && xhi < g.n[0])) {
         const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
-        if (a0 <= a1) scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row, dy);
+        if (a0 <= a1)
+          scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row, dy, false);
         continue;
       }
-      // The row wraps: cell by cell, images one period away, each cell's pairs handed over at once
-      // (their x offset is the cell's, not the row's).
-      flush();
+      flush();  // the row wraps: cell by cell, images one period away, in order after what is buffered
       for (int dx = xl; dx <= xh; ++dx) {
         int cx = c0[0] + dx;
         if (cx < 0 || cx >= g.n[0]) cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
         const unsigned c = row + unsigned(cx);
-        const unsigned base = c - unsigned(dx);
-        const float oy = pi.y - float(dy) * sy;
-        for (unsigned j = cell_begin[c]; j < cell_end[c]; ++j) {
-          const Vec3<float> d = dist(pc[j], base, oy);
-          const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
-          if (r2 < support2 && j != i) f(j, d, r2);
-        }
+        scan(cell_begin[c], cell_end[c], c - unsigned(dx), dy, true);
       }
     }
     flush();
