@@ -11,7 +11,7 @@ R=/tmp/slump_device && rm -rf "$R" && mkdir -p "$R"
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$R/gpu.txt"
 echo "date,machine,config,$(python3 bench/slump_spread.py --header)" > "$R/slump.csv"  # before the runs race to write it
 run() { ENGINE=gpu BIN=.devbin CSV="$R/slump.csv" W="/tmp/sl_$1" timeout "${LIMIT_S:-560}" bench/slump_lift.sh > "$R/$1.log" 2>&1; }
-DPS=0.01 SPEEDS="0.3 0.1 0.05" SLIPS=1 run a &
+DPS=0.01 SPEEDS="${SPEEDS_A:-0.3 0.1 0.05}" SLIPS=1 run a &
 DPS=0.01 SPEEDS=0.3 SLIPS=0 run b &
 [ "${FINE:-1}" = 1 ] && { DPS=0.007 SPEEDS=0.3 SLIPS="${FINE_SLIPS:-1 0}" REST=${REST:-10} run c & }
 wait

@@ -41,7 +41,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
                                                         VelGradSums<Real>* grad = nullptr) {
   const VelRho<Real> qi = v.velrho[i];
   const Vec3<Real> vi = qi.vel;
-  const Real rhoi = qi.rho, pri = v.press[i];
+  const Real rhoi = qi.rho, pri = v.press[i], inv_rhoi = Real(1) / rhoi;
   const bool fluid_i = v.kind[i] == kKindFluid;
   Vec3<Real> ace{0, 0, 0};
   Real arho = 0, ddt = 0, viscdt = 0;
@@ -60,11 +60,15 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, qj.vel - vi, fac * dx, dx);
     }
     arho += mj * fac * dvdx;
-    const Real dot_rr2 = dvdx / (r2 + p.eta2);
+    // One division for 1/(r^2 + eta^2) and one for 1/rho_b, each used twice (divisions are the
+    // costliest arithmetic of the pair, in IEEE float on the GPU as on the CPU).
+    const Real inv_r2e = Real(1) / (r2 + p.eta2);
+    const Real dot_rr2 = dvdx * inv_r2e;
     viscdt = fmax2(viscdt, fabsr(p.h * dot_rr2));
     if (!fluid_i) return;
+    const Real inv_rhoj = Real(1) / rhoj;
     // Pressure.
-    const Real prs = (pri + v.press[j]) / (rhoi * rhoj);
+    const Real prs = (pri + v.press[j]) * inv_rhoi * inv_rhoj;
     Real f = -mj * prs * fac;  // acceleration = f * r_ab
     // Viscosity.
     if constexpr (Visco == kViscoArtificial) {
@@ -100,7 +104,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
         if constexpr (Ddt == kDdtFourtakas || Ddt == kDdtFourtakasFull) {
           psi -= p.eos.rho0 * fpow1pm1(dot(p.ddt_g, dx), Real(1) / p.eos.gamma);
         }
-        ddt += psi * fac * r2 / (r2 + p.eta2) * (mj / rhoj);
+        ddt += psi * fac * r2 * inv_r2e * (mj * inv_rhoj);
       }
     }
   });

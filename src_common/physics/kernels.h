@@ -27,9 +27,10 @@ template <class Real> struct CubicKernel {
   FIBERSPH_INL Real fac(Real r) const {
     const Real q = r * inv_h;
     if (q >= Real(2) || r <= Real(0)) return Real(0);
-    // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise.
-    const Real dwdq = q < Real(1) ? (Real(-3) * q + Real(2.25) * q * q) : (Real(-0.75) * (Real(2) - q) * (Real(2) - q));
-    return a * inv_h * dwdq / r;
+    // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise; inside q < 1
+    // the 1/r cancels (dW/dr / r = a/h^2 (-3 + 2.25 q)), which saves the pair a division.
+    if (q < Real(1)) return a * inv_h * inv_h * (Real(-3) + Real(2.25) * q);
+    return a * inv_h * (Real(-0.75) * (Real(2) - q) * (Real(2) - q)) / r;
   }
 };
 
