@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# On the device machine, one call of under 10 minutes: the GPU measurements still owed (issues 3
+# and 4, sessions 9-10), most needed first, results streamed to $OUT (8 files at most come back).
+#  1. timings of the builds against each other (bench/gpu_time_builds.sh): MAIN_BIN (built before
+#     the neighbour cut 8df4fb0), CUT_BIN (af8cd85: the cut, before the pair-body divisions) and
+#     .devbin (this checkout), at reach 2 and 3;
+#  2. CPU/GPU parity of every case in xml_cases/ and of the explicit Bingham dam break with the
+#     plastic wall (bench/plastic_wall_parity.sh's), on .devbin;
+#  3. meanwhile (after the timings, which it would disturb), the slump runs of bench/slump_device.sh,
+#     then each run's shape at rest (bench/slump_profile.py) and its fluid positions.
+# Here, first: bench/prepare_device.sh, and the two older builds in .devbin_old and .devbin_cut
+# (git worktree add /tmp/wt 8df4fb0~1 && (cd /tmp/wt && bench/prepare_device.sh) && cp -r /tmp/wt/.devbin .devbin_old).
+# Carry .devbin, .devbin_old, .devbin_cut. END (s, default 560): when the slump runs are stopped.
+set -u
+cd "$(dirname "$0")/.."
+OUT=${OUT:-/tmp/fsph_out}
+export OUT
+mkdir -p "$OUT"
+T0=$(date +%s)
+R=/tmp/gpu_pending && rm -rf "$R" && mkdir -p "$R"
+elapsed() { echo "t=$(( $(date +%s) - T0 )) s"; }
+nvidia-smi --query-gpu=name --format=csv,noheader
+ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_cut}:2 new:.devbin:2 new_r3:.devbin:3}" \
+  bench/gpu_time_builds.sh 2>&1 | tail -8
+elapsed
+(OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
+  bench/slump_device.sh > "$R/slump.out" 2>&1) &
+slump=$!
+(while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
+copier=$!
+ex=/tmp/pwall_explicit_Def.xml
+sed 's#<parameter key="ViscoBoundFactor" value="1" />#<parameter key="ViscoBoundFactor" value="0.1" /><parameter key="ViscoBoundPlasticSlipLength" value="0.01" />#' \
+  xml_cases/bingham_dambreak2d_Def.xml > "$ex"
+PARITY_CASES="$(ls xml_cases/*_Def.xml) $ex" OUT=$R/parity IMPLICIT_DPS= LBOX_DP= PROFILE_DP= FORMS= \
+  bench/gpu_check.sh > "$OUT/parity.txt" 2>&1
+echo "parity exit status $?"
+grep -i "fail" "$OUT/parity.txt" | head
+elapsed
+wait $slump
+kill $copier
+tail -12 "$R/slump.out"
+cp /tmp/slump_device/slump.csv "$R/slump_device.tgz" "$OUT/" 2>/dev/null
+mkdir -p "$R/shapes"
+for d in /tmp/sl_*/*/slump_*/; do
+  n=$(basename "$d")
+  cp "$d/run.json" "$R/shapes/$n.json"
+  python3 bench/slump_profile.py "$d" --bin 1.5 --save "$R/shapes/$n.npz" | grep "^#"
+done 2>&1 | tee "$OUT/slump_profiles.txt"
+tar czf "$OUT/slump_shapes.tgz" -C "$R" shapes
+elapsed
+ls "$OUT"
