@@ -57,14 +57,18 @@ def profile(out, bin_dp=2.0, fit=(0.1, 0.8)):
     vcum = (np.arange(len(rs)) + 1) * vol
     sel = (rs >= fit[0] * r_edge) & (rs <= fit[1] * r_edge)
     x, y = rs[sel], vcum[sel]
-    best = None
-    for big_r in np.linspace(x.max() * 1.001, 3 * r_edge, 4000):
+    def fit_at(big_r):
         u = big_r - x
         basis = 2 * math.pi * (2 / 3 * big_r * (big_r ** 1.5 - u ** 1.5) - 0.4 * (big_r ** 2.5 - u ** 2.5))
         sa = float(basis @ y / (basis @ basis))
-        err = float(((sa * basis - y) ** 2).sum())
-        if best is None or err < best[0]:
-            best = (err, big_r, sa)
+        return float(((sa * basis - y) ** 2).sum()), big_r, sa
+
+    lo, hi = x.max() * 1.001, 3 * r_edge
+    for _ in range(3):  # a scan, then two finer ones around its best
+        grid = np.linspace(lo, hi, 200)
+        best = min((fit_at(b) for b in grid), key=lambda t: t[0])
+        step = grid[1] - grid[0]
+        lo, hi = max(x.max() * 1.001, best[1] - 2 * step), best[1] + 2 * step
     _, r_line, sa = best
     tau_eff = sa ** 2 * rho * g / 2
     return dict(pos=p, t=s.time, dp=dp, particles=len(p), omega=omega, tau=tau, r_rc=r_rc,

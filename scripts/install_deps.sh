@@ -2,7 +2,7 @@
 # Installs the Debian packages FiberSPH builds with, only when one is missing.
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build libpugixml-dev libeigen3-dev libvtk9-dev libgtest-dev nlohmann-json3-dev
-      paraview xvfb)
+      paraview xvfb python3-numpy)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
