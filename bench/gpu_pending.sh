@@ -5,7 +5,7 @@
 #     the neighbour cut 8df4fb0), CUT_BIN (af8cd85: the cut, before the pair-body divisions) and
 #     .devbin (this checkout), at reach 2 and 3;
 #  2. CPU/GPU parity of every case in xml_cases/ and of the explicit Bingham dam break with the
-#     plastic wall (bench/plastic_wall_parity.sh's), on .devbin;
+#     plastic wall, through bench/plastic_wall_parity.sh, on .devbin;
 #  3. meanwhile (after the timings, which it would disturb), the slump runs of bench/slump_device.sh,
 #     then each run's shape at rest (bench/slump_profile.py) and its fluid positions.
 # Here, first: bench/prepare_device.sh, and the two older builds in .devbin_old and .devbin_cut
@@ -28,11 +28,7 @@ elapsed
 slump=$!
 (while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
 copier=$!
-ex=/tmp/pwall_explicit_Def.xml
-sed 's#<parameter key="ViscoBoundFactor" value="1" />#<parameter key="ViscoBoundFactor" value="0.1" /><parameter key="ViscoBoundPlasticSlipLength" value="0.01" />#' \
-  xml_cases/bingham_dambreak2d_Def.xml > "$ex"
-PARITY_CASES="$(ls xml_cases/*_Def.xml) $ex" OUT=$R/parity IMPLICIT_DPS= LBOX_DP= PROFILE_DP= FORMS= \
-  bench/gpu_check.sh > "$OUT/parity.txt" 2>&1
+CASES="$(ls xml_cases/*_Def.xml)" OUT=$R/parity bench/plastic_wall_parity.sh > "$OUT/parity.txt" 2>&1
 echo "parity exit status $?"
 grep -i "fail" "$OUT/parity.txt" | head
 elapsed

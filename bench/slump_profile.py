@@ -4,14 +4,15 @@
 A thin yield-stress layer at rest has a base shear stress rho g h |dh/dr| of at most tau_y; the
 relation is the shape with equality everywhere, h(r)^2 = 2 tau_y (R - r) / (rho g). So h^2 against
 r is a line whose slope gives the base stress the pile actually holds:
-tau_eff = -(rho g / 2) d(h^2)/dr (fitted to the cumulative volume inside r, which has no binning noise). tau_eff = tau_y: the pile stopped at the yield limit (a spread
-beyond the relation's R then comes from elsewhere: edge, volume, measure); tau_eff < tau_y: it
-stopped flatter than it could stand (it arrived with momentum), and R > R_rc follows.
+tau_eff = -(rho g / 2) d(h^2)/dr, fitted to the cumulative volume inside r (no binning noise).
+tau_eff = tau_y: the pile stopped at the yield limit (a spread beyond the relation's R then comes
+from elsewhere: edge, volume, measure); tau_eff < tau_y: it stopped flatter than it could stand
+(it arrived with momentum, or slid), and R > R_rc follows.
 
 h(r) is the fluid volume per annulus (particles' mass / rho0) over the annulus' area, so the
 wall's offset does not enter. Particles in or on the lifted mould (at or above its lowest point)
 are left out, as in fibersph-measure spread.
-usage: slump_profile.py OUTDIR [--bin DR_IN_DP] [--fit LO HI] [--save F.npz]   (LO, HI: fit range as fractions of R)
+usage: slump_profile.py OUTDIR [--bin DR_IN_DP] [--fit LO HI] [--save F.npz]   (LO, HI: fit range as fractions of the edge radius)
 Prints the profile, the fit and tau_eff / tau_y."""
 import argparse
 import json
