@@ -88,20 +88,10 @@ if [ -n "${LBOX_DP-0.00168}" ]; then
   grep -q failed "$OUT/lbox_implicit.csv" && status=1
 fi
 # The two formulations of the targets, made from the case by switching its parameters.
-form_case() {  # form_case FORM -> path of the case file for that formulation
-  local f="$W/dambreak3d_$1_Def.xml" alg kern
-  case $1 in
-    verlet_cubic) alg=1 kern=1 ;;
-    symplectic_wendland) alg=2 kern=2 ;;
-  esac
-  sed -e "s/key=\"StepAlgorithm\" value=\"[0-9]\"/key=\"StepAlgorithm\" value=\"$alg\"/" \
-      -e "s/key=\"Kernel\" value=\"[0-9]\"/key=\"Kernel\" value=\"$kern\"/" xml_cases/dambreak3d_Def.xml > "$f"
-  echo "$f"
-}
 echo "== timings: 3-D dam break, ${TIME_STEPS:-200} steps"
 echo "form,dp,particles,precision,ns_per_particle_step,bytes_per_particle,step_seconds" | tee "$OUT/timings.csv"
 for form in ${FORMS-verlet_cubic symplectic_wendland}; do
-  c=$(form_case $form)
+  c=$(bench/form_case.sh $form "$W")
   for dp in ${TIME_DPS:-0.0075 0.0045 0.0028 0.00175}; do
     for p in single ${TIME_DOUBLE:+double}; do
       d="$W/bench_${form}_${dp}_${p}"

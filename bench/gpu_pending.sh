@@ -10,9 +10,11 @@
 #     then each run's shape at rest (bench/slump_profile.py) and its fluid positions.
 # Here, first: bench/prepare_device.sh, and the two older builds in .devbin_old and .devbin_cut
 # (git worktree add /tmp/wt 8df4fb0~1 && (cd /tmp/wt && bench/prepare_device.sh) && cp -r /tmp/wt/.devbin .devbin_old).
-# Carry .devbin, .devbin_old, .devbin_cut. END (s, default 560): when the slump runs are stopped.
+# Carry them packed: bench/pack_devbins.sh .devbin .devbin_old .devbin_cut (and any variant builds
+# named in SPECS), carry .devpack.tar.xz; this script unpacks it. END (s, default 560): when the slump runs are stopped.
 set -u
 cd "$(dirname "$0")/.."
+[ -f .devpack.tar.xz ] && tar xJf .devpack.tar.xz
 OUT=${OUT:-/tmp/fsph_out}
 export OUT
 mkdir -p "$OUT"

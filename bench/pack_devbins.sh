@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# pack_devbins.sh DIR...: the builds to carry to the device machine (.devbin and variants) as one
+# stripped, xz-compressed .devpack.tar.xz (about 3 MB a build instead of 14; carry holds 64 MiB).
+# On the device: tar xJf .devpack.tar.xz (before any script that runs a build).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+S=/tmp/devpack_stage && rm -rf "$S" && mkdir -p "$S"
+for d in "$@"; do
+  [ -x "$d/fibersph" ] || { echo "pack_devbins.sh: $d/fibersph missing" >&2; exit 1; }
+  cp -r "$d" "$S/$(basename "$d")"
+  strip "$S/$(basename "$d")"/fibersph*
+done
+tar cJf .devpack.tar.xz -C "$S" $(for d in "$@"; do basename "$d"; done)
+ls -la .devpack.tar.xz
