@@ -4,6 +4,7 @@
 #  1. timings of the builds against each other (bench/gpu_time_builds.sh): MAIN_BIN (built before
 #     the neighbour cut 8df4fb0), CUT_BIN (af8cd85: the cut, before the pair-body divisions) and
 #     .devbin (this checkout), at reach 2 and 3;
+#  1b. with SAME_BITS (label:bin ...), those builds' snapshots against .devbin's (bench/gpu_same_bits.sh);
 #  2. CPU/GPU parity of every case in xml_cases/ and of the explicit Bingham dam break with the
 #     plastic wall, through bench/plastic_wall_parity.sh, on .devbin;
 #  3. meanwhile (after the timings, which it would disturb), the slump runs of bench/slump_device.sh,
@@ -23,8 +24,10 @@ R=/tmp/gpu_pending && rm -rf "$R" && mkdir -p "$R"
 elapsed() { echo "t=$(( $(date +%s) - T0 )) s"; }
 nvidia-smi --query-gpu=name --format=csv,noheader
 ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_cut}:2 new:.devbin:2 new_r3:.devbin:3}" \
-  bench/gpu_time_builds.sh 2>&1 | tail -8
+  bench/gpu_time_builds.sh 2>&1 | tail -20
 elapsed
+# Variant builds that should move no arithmetic: snapshots byte-identical to .devbin's (label:bin ...).
+[ -n "${SAME_BITS:-}" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
 (OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
   bench/slump_device.sh > "$R/slump.out" 2>&1) &
 slump=$!
