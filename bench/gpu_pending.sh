@@ -28,7 +28,7 @@ ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_
 elapsed
 # Variant builds that should move no arithmetic: snapshots byte-identical to .devbin's (label:bin ...).
 [ -n "${SAME_BITS:-}" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
-(OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
+(OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
   bench/slump_device.sh > "$R/slump.out" 2>&1) &
 slump=$!
 (while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
