@@ -4,7 +4,11 @@
 #  1. timings of the builds against each other (bench/gpu_time_builds.sh): MAIN_BIN (built before
 #     the neighbour cut 8df4fb0), CUT_BIN (af8cd85: the cut, before the pair-body divisions) and
 #     .devbin (this checkout), at reach 2 and 3;
-#  1b. with SAME_BITS (label:bin ...), those builds' snapshots against .devbin's (bench/gpu_same_bits.sh);
+#     and the pair-loop variants carried (VARIANTS; built by bench/build_variants.sh, session 11:
+#       smem64:-DFIBERSPH_PAIR_BUFFER_SHARED  smem48:"-DFIBERSPH_PAIR_BUFFER_SHARED -DFIBERSPH_PAIR_BUFFER_SIZE=48"
+#       pf:"-DFIBERSPH_PAIR_BUFFER_SHARED -DFIBERSPH_PREFETCH_CANDIDATES"  r64:-maxrregcount=64
+#       s48pfr64:"-DFIBERSPH_PAIR_BUFFER_SHARED -DFIBERSPH_PAIR_BUFFER_SIZE=48 -DFIBERSPH_PREFETCH_CANDIDATES -maxrregcount=64");
+#  1b. the variants' snapshots against .devbin's, byte for byte (bench/gpu_same_bits.sh; SAME_BITS overrides);
 #  2. CPU/GPU parity of every case in xml_cases/ and of the explicit Bingham dam break with the
 #     plastic wall, through bench/plastic_wall_parity.sh, on .devbin;
 #  3. meanwhile (after the timings, which it would disturb), the slump runs of bench/slump_device.sh,
@@ -12,10 +16,10 @@
 # Here, first: bench/prepare_device.sh, and the two older builds in .devbin_old and .devbin_cut
 # (git worktree add /tmp/wt 8df4fb0~1 && (cd /tmp/wt && bench/prepare_device.sh) && cp -r /tmp/wt/.devbin .devbin_old).
 # Carry them packed: bench/pack_devbins.sh .devbin .devbin_old .devbin_cut (and any variant builds
-# named in SPECS), carry .devpack.tar.xz; this script unpacks it. END (s, default 560): when the slump runs are stopped.
+# named in SPECS), carry .devpack.tgz; this script unpacks it. END (s, default 560): when the slump runs are stopped.
 set -u
 cd "$(dirname "$0")/.."
-[ -f .devpack.tar.xz ] && tar xJf .devpack.tar.xz
+[ -f .devpack.tgz ] && tar xzf .devpack.tgz
 OUT=${OUT:-/tmp/fsph_out}
 export OUT
 mkdir -p "$OUT"
@@ -23,11 +27,15 @@ T0=$(date +%s)
 R=/tmp/gpu_pending && rm -rf "$R" && mkdir -p "$R"
 elapsed() { echo "t=$(( $(date +%s) - T0 )) s"; }
 nvidia-smi --query-gpu=name --format=csv,noheader
-ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_cut}:2 new:.devbin:2 new_r3:.devbin:3}" \
+# The pair-loop variants of bench/build_variants.sh that were carried (.devbin_<label>) join the
+# timings and must give .devbin's snapshots byte for byte.
+variants=""
+for v in ${VARIANTS:-smem64 smem48 pf s48pfr64 r64}; do [ -x ".devbin_$v/fibersph" ] && variants="$variants $v"; done
+ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_cut}:2 new:.devbin:2 new_r3:.devbin:3$(for v in $variants; do printf ' %s:.devbin_%s:2' "$v" "$v"; done)}" \
   bench/gpu_time_builds.sh 2>&1 | tail -20
 elapsed
-# Variant builds that should move no arithmetic: snapshots byte-identical to .devbin's (label:bin ...).
-[ -n "${SAME_BITS:-}" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
+SAME_BITS=${SAME_BITS-$(for v in $variants; do printf '%s:.devbin_%s ' "$v" "$v"; done)}
+[ -n "$SAME_BITS" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
 (OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
   bench/slump_device.sh > "$R/slump.out" 2>&1) &
 slump=$!

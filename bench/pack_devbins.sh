@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # pack_devbins.sh DIR...: the builds to carry to the device machine (.devbin and variants) as one
-# stripped, xz-compressed .devpack.tar.xz (about 3 MB a build instead of 14; carry holds 64 MiB).
-# On the device: tar xJf .devpack.tar.xz (before any script that runs a build).
+# stripped, gzip-compressed .devpack.tgz (about 4 MB a build instead of 14; carry holds 64 MiB).
+# On the device: tar xzf .devpack.tgz (before any script that runs a build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 S=/tmp/devpack_stage && rm -rf "$S" && mkdir -p "$S"
@@ -10,5 +10,5 @@ for d in "$@"; do
   cp -r "$d" "$S/$(basename "$d")"
   strip "$S/$(basename "$d")"/fibersph*
 done
-tar cJf .devpack.tar.xz -C "$S" $(for d in "$@"; do basename "$d"; done)
-ls -la .devpack.tar.xz
+tar czf .devpack.tgz -C "$S" $(for d in "$@"; do basename "$d"; done)
+ls -la .devpack.tgz

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -28,6 +29,13 @@ namespace {
 unsigned block_setting() {
   const char* v = std::getenv("FIBERSPH_GPU_BLOCK");
   const int b = v ? std::atoi(v) : 0;
+#ifdef FIBERSPH_PAIR_BUFFER_SHARED
+  if (b > int(kSharedBufferBlock)) {
+    std::fprintf(stderr, "warning: FIBERSPH_GPU_BLOCK=%d ignored: this build's pair buffer takes blocks of at most %u\n", b,
+                 kSharedBufferBlock);
+    return 128u;
+  }
+#endif
   return b == 64 || b == 128 || b == 256 || b == 512 || b == 1024 ? unsigned(b) : 128u;
 }
 const unsigned kBlock = block_setting();

@@ -114,6 +114,36 @@ constexpr bool kBufferPairs = true;
 #else
 constexpr bool kBufferPairs = false;  // the host may ask for the buffer (a test of the device's path)
 #endif
+// Benchmark knobs of the device's pair buffer, fixed at compile time (-D in CMAKE_CUDA_FLAGS; none
+// changes a result bit): FIBERSPH_PAIR_BUFFER_SIZE entries (default 64); FIBERSPH_PAIR_BUFFER_SHARED
+// puts it in shared memory (entry k of thread t at k * blockDim + t: no bank conflicts whatever the
+// threads' fill levels, no local-memory traffic through the L1 the neighbours' data lives in; blocks
+// of at most kSharedBufferBlock threads); FIBERSPH_PREFETCH_CANDIDATES loads the next candidate
+// before the current one is tested.
+#ifndef FIBERSPH_PAIR_BUFFER_SIZE
+#define FIBERSPH_PAIR_BUFFER_SIZE 64
+#endif
+constexpr int kPairBuffer = FIBERSPH_PAIR_BUFFER_SIZE;
+constexpr unsigned kSharedBufferBlock = 128;
+#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_SHARED)
+struct PairBuffer {
+  unsigned* p;
+  unsigned stride;
+  __device__ PairBuffer() {
+    __shared__ unsigned s[kPairBuffer * kSharedBufferBlock];
+    p = s + threadIdx.x;
+    stride = blockDim.x;
+  }
+  FIBERSPH_INL unsigned& operator[](int k) { return p[unsigned(k) * stride]; }
+};
+#else
+struct alignas(16) PairBuffer {  // aligned as the plain array was: the same device code as before
+  unsigned b[kPairBuffer];
+  FIBERSPH_INL PairBuffer() {}  // left uninitialised: every entry is written before it is read
+  FIBERSPH_INL unsigned& operator[](int k) { return b[k]; }
+};
+#endif
+
 template <bool Buffered = kBufferPairs, class F>
 FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                          const CellPos* pc, unsigned i, float support2, F&& f) {
@@ -132,8 +162,8 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
     const float e = d > 0 ? float(d) * s - r : (d < 0 ? r - float(d + 1) * s : 0.f);
     return e > 0 ? e : 0.f;
   };
-  constexpr int kBuf = 64;
-  unsigned buf[kBuf];
+  constexpr int kBuf = kPairBuffer;
+  PairBuffer buf;
   int nbuf = 0;
   int cz = 0;
   float oz = 0;
@@ -157,8 +187,16 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const auto scan = [&](unsigned b, unsigned e, unsigned base, int dy, bool direct) {
     const float oy = pi.y - float(dy) * sy;
     const unsigned tag = unsigned(dy - lo[1]) << kRowShift;
+#ifdef FIBERSPH_PREFETCH_CANDIDATES
+    CellPos next = b < e ? pc[b] : CellPos{};
+    for (unsigned j = b; j < e; ++j) {
+      const CellPos pj = next;
+      if (j + 1 < e) next = pc[j + 1];
+      const Vec3<float> d = dist(pj, base, oy);
+#else
     for (unsigned j = b; j < e; ++j) {
       const Vec3<float> d = dist(pc[j], base, oy);
+#endif
       const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
       if (r2 < support2 && j != i) {
         if (Buffered && !direct) {
