@@ -2,13 +2,14 @@
 # Builds the device variants of the pair loop (cell_grid.h's compile-time knobs, none of which changes
 # a result bit) into .devbin_<label>, each in build_<label>/ (fibersph and fibersph-measure only, about
 # 2 minutes each here), for bench/gpu_time_builds.sh and bench/gpu_same_bits.sh on the device:
-#   bench/build_variants.sh "smem64:-DFIBERSPH_PAIR_BUFFER_SHARED" "r64:-maxrregcount=64"
-# then bench/pack_devbins.sh .devbin .devbin_smem64 .devbin_r64 and carry .devpack.tgz.
+#   bench/build_variants.sh ["label:CMAKE_CUDA_FLAGS" ...]   (none given: those of bench/pair_variants.txt)
+# then bench/pack_devbins.sh .devbin .devbin_<label>... and carry .devpack.tgz.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -d /usr/local/cuda/bin ] && export PATH="$PATH:/usr/local/cuda/bin"
 [ -x .devbin/fibersph ] || bench/prepare_device.sh
-for spec in "$@"; do
+[ $# -gt 0 ] || mapfile -t specs < <(grep -v '^#' bench/pair_variants.txt)
+for spec in "${@:-${specs[@]}}"; do
   label=${spec%%:*} flags=${spec#*:}
   b=build_$label
   cmake -S . -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CUDA_FLAGS=$flags" > /dev/null

@@ -4,10 +4,8 @@
 #  1. timings of the builds against each other (bench/gpu_time_builds.sh): MAIN_BIN (built before
 #     the neighbour cut 8df4fb0), CUT_BIN (af8cd85: the cut, before the pair-body divisions) and
 #     .devbin (this checkout), at reach 2 and 3;
-#     and the pair-loop variants carried (VARIANTS; built by bench/build_variants.sh, session 11:
-#       smem64:-DFIBERSPH_PAIR_BUFFER_SHARED  smem48:"-DFIBERSPH_PAIR_BUFFER_SHARED -DFIBERSPH_PAIR_BUFFER_SIZE=48"
-#       pf:"-DFIBERSPH_PAIR_BUFFER_SHARED -DFIBERSPH_PREFETCH_CANDIDATES"  r64:-maxrregcount=64
-#       s48pfr64:"-DFIBERSPH_PAIR_BUFFER_SHARED -DFIBERSPH_PAIR_BUFFER_SIZE=48 -DFIBERSPH_PREFETCH_CANDIDATES -maxrregcount=64");
+#     and the pair-loop variants of bench/pair_variants.txt that were carried (VARIANTS overrides the
+#     labels; built by bench/build_variants.sh);
 #  1b. the variants' snapshots against .devbin's, byte for byte (bench/gpu_same_bits.sh; SAME_BITS overrides);
 #  2. CPU/GPU parity of every case in xml_cases/ and of the explicit Bingham dam break with the
 #     plastic wall, through bench/plastic_wall_parity.sh, on .devbin;
@@ -30,7 +28,7 @@ nvidia-smi --query-gpu=name --format=csv,noheader
 # The pair-loop variants of bench/build_variants.sh that were carried (.devbin_<label>) join the
 # timings and must give .devbin's snapshots byte for byte.
 variants=""
-for v in ${VARIANTS:-smem64 smem48 pf s48pfr64 r64}; do [ -x ".devbin_$v/fibersph" ] && variants="$variants $v"; done
+for v in ${VARIANTS:-$(grep -v '^#' bench/pair_variants.txt | cut -d: -f1)}; do [ -x ".devbin_$v/fibersph" ] && variants="$variants $v"; done
 ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_cut}:2 new:.devbin:2 new_r3:.devbin:3$(for v in $variants; do printf ' %s:.devbin_%s:2' "$v" "$v"; done)}" \
   bench/gpu_time_builds.sh 2>&1 | tail -20
 elapsed

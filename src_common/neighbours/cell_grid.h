@@ -162,7 +162,6 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
     const float e = d > 0 ? float(d) * s - r : (d < 0 ? r - float(d + 1) * s : 0.f);
     return e > 0 ? e : 0.f;
   };
-  constexpr int kBuf = kPairBuffer;
   PairBuffer buf;
   int nbuf = 0;
   int cz = 0;
@@ -201,7 +200,7 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       if (r2 < support2 && j != i) {
         if (Buffered && !direct) {
           buf[nbuf++] = j | tag;
-          if (nbuf == kBuf) flush();
+          if (nbuf == kPairBuffer) flush();
         } else {
           f(j, d, r2);  // no warp to keep together on the CPU: the same pairs in the same order, at once
         }
