@@ -6,7 +6,8 @@
 #     .devbin (this checkout), at reach 2 and 3;
 #     and the pair-loop variants of bench/pair_variants.txt that were carried (VARIANTS overrides the
 #     labels; built by bench/build_variants.sh);
-#  1b. the variants' snapshots against .devbin's, byte for byte (bench/gpu_same_bits.sh; SAME_BITS overrides);
+#  1b. (NCU=1, the default) Nsight Compute on the interaction kernel (bench/gpu_ncu.sh), to $OUT/ncu.txt;
+#  1c. the variants' snapshots against .devbin's, byte for byte (bench/gpu_same_bits.sh; SAME_BITS overrides);
 #  2. CPU/GPU parity of every case in xml_cases/ and of the explicit Bingham dam break with the
 #     plastic wall, through bench/plastic_wall_parity.sh, on .devbin;
 #  3. meanwhile (after the timings, which it would disturb), the slump runs of bench/slump_device.sh,
@@ -32,6 +33,12 @@ for v in ${VARIANTS:-$(grep -v '^#' bench/pair_variants.txt | cut -d: -f1)}; do 
 ROUNDS=1 SPECS="${SPECS:-main:${MAIN_BIN:-.devbin_old}:2 cut:${CUT_BIN:-.devbin_cut}:2 new:.devbin:2 new_r3:.devbin:3$(for v in $variants; do printf ' %s:.devbin_%s:2' "$v" "$v"; done)}" \
   bench/gpu_time_builds.sh 2>&1 | tail -20
 elapsed
+# 1b. Nsight Compute on one interaction launch per formulation of .devbin (NCU=0 skips), one file back.
+if [ "${NCU:-1}" = 1 ]; then
+  OUT=$R/ncu bench/gpu_ncu.sh 2>&1 | tail -40
+  cat "$R"/ncu/ncu_*.txt > "$OUT/ncu.txt" 2>/dev/null
+  elapsed
+fi
 SAME_BITS=${SAME_BITS-$(for v in $variants; do printf '%s:.devbin_%s ' "$v" "$v"; done)}
 [ -n "$SAME_BITS" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
 (OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \

@@ -54,6 +54,17 @@ template <class Real, class Kernel, int Visco, int Ddt, bool Grad> struct Intera
     if (nb.p.nn.first_moment)  // explicit also with implicit viscosity: the solve keeps a symmetric matrix
       ace += laminar_first_moment_acc<Real, Kernel>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
 #endif
+#if defined(__CUDA_ARCH__) && defined(FIBERSPH_BENCH_SCAN_TWICE)
+    // Benchmark diagnostic (bench/diag_variants.txt), never a default: the neighbour scan once more with a
+    // trivial pair body, so that its time minus the default's is the scan's share. i goes through an
+    // opaque move, or the compiler could merge the two loops; the sum enters as 0 * s (kept: no fast-math).
+    unsigned i2;
+    asm volatile("mov.u32 %0, %1;" : "=r"(i2) : "r"(i));
+    float s = 0;
+    for_each_neighbour(nb.grid, nb.cell_begin, nb.cell_end, a.view(), i2, nb.p.support2,
+                       [&](unsigned, const auto&, auto r2) { s += float(r2); });
+    ace.x += Real(0) * Real(s);
+#endif
     a.ace[i] = ace;
     a.arho[i] = r.arho;
     a.viscdt[i] = r.viscdt;
