@@ -15,7 +15,7 @@
 # Here, first: bench/prepare_device.sh, and the two older builds in .devbin_old and .devbin_cut
 # (git worktree add /tmp/wt 8df4fb0~1 && (cd /tmp/wt && bench/prepare_device.sh) && cp -r /tmp/wt/.devbin .devbin_old).
 # Carry them packed: bench/pack_devbins.sh .devbin .devbin_old .devbin_cut (and any variant builds
-# named in SPECS), carry .devpack.tgz; this script unpacks it. END (s, default 560): when the slump runs are stopped.
+# named in SPECS), carry .devpack.tgz; this script unpacks it. END (s, default 560): when the slump runs are stopped. COARSE=0 FINE=0: no slump runs.
 set -u
 cd "$(dirname "$0")/.."
 [ -f .devpack.tgz ] && tar xzf .devpack.tgz
@@ -41,7 +41,7 @@ if [ "${NCU:-1}" = 1 ]; then
 fi
 SAME_BITS=${SAME_BITS-$(for v in $variants; do printf '%s:.devbin_%s ' "$v" "$v"; done)}
 [ -n "$SAME_BITS" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
-(OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=1 REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
+(OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=${FINE:-1} REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
   bench/slump_device.sh > "$R/slump.out" 2>&1) &
 slump=$!
 (while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
