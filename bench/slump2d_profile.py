@@ -86,7 +86,7 @@ def measure(out, snap=-1):
     ke = j["kinetic_energy"]
     u2 = 2 * ke["peak_j"] / mass  # peak mean square speed
     return dict(j=j, t=s.time, dp=dp, tau=tau, rho=rho, area=area, l_rc=l_rc, h0=h0, ll=ll, lr=lr, L=big_l, lf=lf,
-                rms=rms, tau_eff=k_eff / k, mid=0.5 * (edges[1:] + edges[:-1]), h=h, h_rc=h_rc,
+                rms=rms, err=100 * (big_l / l_rc - 1), tau_eff=k_eff / k, mid=0.5 * (edges[1:] + edges[:-1]), h=h, h_rc=h_rc,
                 h_centre=float(h[:2].mean()), vmax=float(np.abs(vel).max()), rhou2=rho * u2 / tau, n=len(x))
 
 
@@ -98,7 +98,7 @@ def row(out, label):
     return (f"{label},{q['dp']},{j['particles']['total']},{q['n']},{q['tau']:.2f},{q['h0'] / q['l_rc']:.4f},{stopped},"
             f"{j['simulated_time']:.3f},{j['kinetic_energy']['last_to_peak']:.3g},{q['rhou2']:.3g},{j['steps']},"
             f"{j['wall_seconds']:.0f},{it:.1f},{q['ll']:.4f},{q['lr']:.4f},{q['L']:.4f},{q['lf']:.4f},{q['l_rc']:.4f},"
-            f"{100 * (q['L'] / q['l_rc'] - 1):.2f},{q['h0']:.4f},{q['h_centre']:.4f},{q['rms']:.4f},"
+            f"{q['err']:.2f},{q['h0']:.4f},{q['h_centre']:.4f},{q['rms']:.4f},"
             f"{q['tau_eff']:.3f},{q['vmax']:.3g},{j['excluded']['total']}")
 
 
@@ -106,13 +106,12 @@ def main():
     a = sys.argv[1:]
     if a == ["--header"]:
         print(HEADER)
-    elif a[0] == "--series":  # L, tau_eff and the largest speed at every snapshot
+    elif a[0] == "--series":  # L, tau_eff and the largest speed at every snapshot after the initial one
         print("t_s,L_m,error_pct,tau_eff_over_tau_y,profile_rms,vmax_mps")
-        for i in range(len(list_snapshots(a[1]))):
-            q = measure(a[1], i) if i else None
-            if q:
-                print(f"{q['t']:.3f},{q['L']:.4f},{100 * (q['L'] / q['l_rc'] - 1):.2f},{q['tau_eff']:.3f},"
-                      f"{q['rms']:.4f},{q['vmax']:.3g}")
+        for i in range(1, len(list_snapshots(a[1]))):
+            q = measure(a[1], i)
+            print(f"{q['t']:.3f},{q['L']:.4f},{q['err']:.2f},{q['tau_eff']:.3f},"
+                  f"{q['rms']:.4f},{q['vmax']:.3g}")
     elif a[0] == "--profile":
         q = measure(a[1])
         print("x_m,h_m,h_rc_m")
