@@ -15,7 +15,7 @@
 # Here, first: bench/prepare_device.sh, and the two older builds in .devbin_old and .devbin_cut
 # (git worktree add /tmp/wt 8df4fb0~1 && (cd /tmp/wt && bench/prepare_device.sh) && cp -r /tmp/wt/.devbin .devbin_old).
 # Carry them packed: bench/pack_devbins.sh .devbin .devbin_old .devbin_cut (and any variant builds
-# named in SPECS), carry .devpack.tgz; this script unpacks it. END (s, default 560): when the slump runs are stopped. COARSE=0 FINE=0: no slump runs.
+# named in SPECS), carry .devpack.tgz; this script unpacks it. END (s, default 560): when the slump runs are stopped. PARITY=0: no parity stage. COARSE=0 FINE=0: no slump runs.
 set -u
 cd "$(dirname "$0")/.."
 [ -f .devpack.tgz ] && tar xzf .devpack.tgz
@@ -46,10 +46,12 @@ SAME_BITS=${SAME_BITS-$(for v in $variants; do printf '%s:.devbin_%s ' "$v" "$v"
 slump=$!
 (while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
 copier=$!
-CASES="$(ls xml_cases/*_Def.xml)" OUT=$R/parity bench/plastic_wall_parity.sh > "$OUT/parity.txt" 2>&1
-echo "parity exit status $?"
-grep -i "fail" "$OUT/parity.txt" | head
-elapsed
+if [ "${PARITY:-1}" = 1 ]; then
+  CASES="$(ls xml_cases/*_Def.xml)" OUT=$R/parity bench/plastic_wall_parity.sh > "$OUT/parity.txt" 2>&1
+  echo "parity exit status $?"
+  grep -i "fail" "$OUT/parity.txt" | head
+  elapsed
+fi
 wait $slump
 kill $copier
 tail -12 "$R/slump.out"
