@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Everything bench/gpu_pending.sh times, built here and packed in one go (a new checkout has none
+# of it; about 15 minutes on 2 cores): .devbin (this checkout, bench/prepare_device.sh), the two
+# baselines .devbin_old (10252e6, before the neighbour cut) and .devbin_cut (af8cd85, the cut before
+# the pair-body divisions), every variant of bench/pair_variants.txt and bench/diag_variants.txt
+# (bench/build_variants.sh), then .devpack.tgz (bench/pack_devbins.sh, about 4.4 MB a build).
+# A build already present is kept (FORCE=1 rebuilds all); LABELS limits the variants built and packed.
+#   bench/prepare_all_devbins.sh            then carry .devpack.tgz to bench/gpu_pending.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+force=${FORCE:-0}
+[ "$force" = 1 ] || [ ! -x .devbin/fibersph ] && bench/prepare_device.sh > /tmp/prepare_device.log
+for spec in old:10252e6 cut:af8cd85; do
+  label=${spec%%:*} commit=${spec#*:}
+  [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] || continue
+  wt=/tmp/fsph_wt_$label
+  git worktree remove -f "$wt" 2> /dev/null || rm -rf "$wt"
+  git worktree add -f "$wt" "$commit" > /dev/null
+  (cd "$wt" && bench/prepare_device.sh > "/tmp/prepare_device_$label.log")
+  rm -rf ".devbin_$label" && cp -r "$wt/.devbin" ".devbin_$label"
+  git worktree remove -f "$wt"
+  echo "$label ($commit): .devbin_$label"
+done
+specs=()
+while IFS= read -r line; do
+  label=${line%%:*}
+  [ -n "${LABELS:-}" ] && ! grep -qw "$label" <<< "$LABELS" && continue
+  [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] && specs+=("$line")
+  packed+=(".devbin_$label")
+done < <(grep -hv '^#' bench/pair_variants.txt bench/diag_variants.txt)
+[ ${#specs[@]} -gt 0 ] && bench/build_variants.sh "${specs[@]}"
+bench/pack_devbins.sh .devbin .devbin_old .devbin_cut "${packed[@]}"
