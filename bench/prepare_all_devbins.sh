@@ -4,12 +4,14 @@
 # baselines .devbin_old (10252e6, before the neighbour cut) and .devbin_cut (af8cd85, the cut before
 # the pair-body divisions), every variant of bench/pair_variants.txt and bench/diag_variants.txt
 # (bench/build_variants.sh), then .devpack.tgz (bench/pack_devbins.sh, about 4.4 MB a build).
-# A build already present is kept (FORCE=1 rebuilds all); LABELS limits the variants built and packed.
+# This checkout and the variants are rebuilt every time (incremental builds: seconds when nothing
+# changed), so none is stale; the baselines, fixed commits, are kept once built (FORCE=1 rebuilds them).
+# LABELS limits the variants built and packed.
 #   bench/prepare_all_devbins.sh            then carry .devpack.tgz to bench/gpu_pending.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 force=${FORCE:-0}
-[ "$force" = 1 ] || [ ! -x .devbin/fibersph ] && bench/prepare_device.sh > /tmp/prepare_device.log
+bench/prepare_device.sh > /tmp/prepare_device.log
 for spec in old:10252e6 cut:af8cd85; do
   label=${spec%%:*} commit=${spec#*:}
   [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] || continue
@@ -25,8 +27,8 @@ specs=()
 while IFS= read -r line; do
   label=${line%%:*}
   [ -n "${LABELS:-}" ] && ! grep -qw "$label" <<< "$LABELS" && continue
-  [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] && specs+=("$line")
+  specs+=("$line")
   packed+=(".devbin_$label")
 done < <(grep -hv '^#' bench/pair_variants.txt bench/diag_variants.txt)
-[ ${#specs[@]} -gt 0 ] && bench/build_variants.sh "${specs[@]}"
+[ ${#specs[@]} -eq 0 ] || bench/build_variants.sh "${specs[@]}"  # none given, it would build them all
 bench/pack_devbins.sh .devbin .devbin_old .devbin_cut "${packed[@]}"
