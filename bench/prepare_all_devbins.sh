@@ -23,7 +23,7 @@ for spec in old:10252e6 cut:af8cd85; do
   git worktree remove -f "$wt"
   echo "$label ($commit): .devbin_$label"
 done
-specs=()
+specs=() packed=()
 while IFS= read -r line; do
   label=${line%%:*}
   [ -n "${LABELS:-}" ] && ! grep -qw "$label" <<< "$LABELS" && continue
