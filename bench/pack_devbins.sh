@@ -10,5 +10,7 @@ for d in "$@"; do
   cp -r "$d" "$S/$(basename "$d")"
   strip "$S/$(basename "$d")"/fibersph*
 done
-tar czf .devpack.tgz -C "$S" $(for d in "$@"; do basename "$d"; done)
+# Written aside and renamed: a device call made meanwhile carries the previous pack whole.
+tar czf .devpack.tgz.part -C "$S" $(for d in "$@"; do basename "$d"; done)
+mv .devpack.tgz.part .devpack.tgz
 ls -la .devpack.tgz

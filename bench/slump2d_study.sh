@@ -15,7 +15,7 @@ W=${W:-/tmp/fsph_slump2d}
 CSV=${CSV:-bench/results/slump2d_study.csv}
 PY=/usr/bin/python3  # has numpy
 DATE=${DATE:-2026-12-20}
-MACHINE=${MACHINE:-AMD EPYC, 2 cores}
+MACHINE=${MACHINE:-$(grep -m1 "model name" /proc/cpuinfo | sed "s/.*: //"), $(nproc) cores}
 mkdir -p "$W" "$(dirname "$CSV")"
 [ -f "$CSV" ] || echo "date,machine,set,vbf,vgc,$($PY bench/slump2d_profile.py --header)" > "$CSV"
 

@@ -151,6 +151,7 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const unsigned ci = pi.cell(), nxy = unsigned(g.n[0]) * unsigned(g.n[1]);
   const int c0[3] = {int(ci % unsigned(g.n[0])), int((ci / unsigned(g.n[0])) % unsigned(g.n[1])), int(ci / nxy)};
   const float sx = float(g.cell_size(0)), sy = float(g.cell_size(1)), sz = float(g.cell_size(2));
+  const float inv_sx = 1.f / sx;  // the chord's cells by a product: reach2's margin covers its rounding
   const int hi[3] = {g.span(0), g.span(1), g.span(2)}, lo[3] = {-hi[0], -hi[1], -hi[2]};
   // The cut keeps a relative margin of 1e-4 on support2, far above the float error (~1e-7) of
   // the distances it bounds, so no pair that the exact test accepts is cut.
@@ -224,7 +225,7 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       cy = wrap_y(cy);
       // The x cells that the chord of half-length sqrt(rem) touches.
       const float ext = sqrtf(rem);
-      int xl = int(floorf((pi.x - ext) / sx)), xh = int(floorf((pi.x + ext) / sx));
+      int xl = int(floorf((pi.x - ext) * inv_sx)), xh = int(floorf((pi.x + ext) * inv_sx));
       xl = xl < lo[0] ? lo[0] : xl;
       xh = xh > hi[0] ? hi[0] : xh;
       const int xlo = c0[0] + xl, xhi = c0[0] + xh;

@@ -64,7 +64,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     // costliest arithmetic of the pair, in IEEE float on the GPU as on the CPU).
     const Real inv_r2e = Real(1) / (r2 + p.eta2);
     const Real dot_rr2 = dvdx * inv_r2e;
-    viscdt = fmax2(viscdt, fabsr(p.h * dot_rr2));
+    viscdt = fmax2(viscdt, fabsr(dot_rr2));  // times h once at the end: the same bits, h > 0
     if (!fluid_i) return;
     const Real inv_rhoj = Real(1) / rhoj;
     // Pressure.
@@ -108,7 +108,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       }
     }
   });
-  return {ace, arho + p.ddt_coef * ddt, viscdt};
+  return {ace, arho + p.ddt_coef * ddt, p.h * viscdt};
 }
 
 }  // namespace fsph
