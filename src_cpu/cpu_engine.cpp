@@ -113,7 +113,8 @@ template <class Real> class CpuEngine final : public Engine {
   Snapshot snapshot(double t, std::uint64_t step) const override {
     return build_snapshot(t, step, pos_.size(), pos_.data(), velrho_.data(), mk_.data(), kind_.data(),
                           idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr,
-                          fibres_ ? orient_.data() : nullptr, stepper_.params().orient.fibre_of_mk);
+                          fibres_ ? orient_.data() : nullptr, stepper_.params().orient.fibre_of_mk,
+                          stepper_.snapshot_wrap());
   }
 
   // --- Backend for Stepper ---
@@ -161,6 +162,10 @@ template <class Real> class CpuEngine final : public Engine {
 #pragma omp parallel for schedule(static) reduction(+ : t)
     for (long i = 0; i < long(n); ++i) t += x[i];
     return t;
+  }
+  // Particles flagged since the last sort.
+  std::size_t pending_excluded() const {
+    return std::size_t(std::count_if(excl_.begin(), excl_.end(), [](std::uint8_t e) { return e != kKeep; }));
   }
   // Counting sort by cell (stable), dropping excluded particles; rebuilds the cell ranges.
   void sort_cells() {
@@ -211,9 +216,6 @@ template <class Real> class CpuEngine final : public Engine {
 
  private:
   template <class T> static double bytes(const std::vector<T>& v) { return double(v.capacity() * sizeof(T)); }
-  std::size_t pending_excluded() const {
-    return std::size_t(std::count_if(excl_.begin(), excl_.end(), [](std::uint8_t e) { return e != kKeep; }));
-  }
   void resize_rates(std::size_t n) {
     if (sizeof(Real) == sizeof(float)) pc_.resize(n);  // rebuilt after every sort
     press_.resize(n);

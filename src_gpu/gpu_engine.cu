@@ -193,7 +193,8 @@ template <class Real> class GpuEngine final : public Engine {
     const auto orient = orient_.download();
     return build_snapshot(t, step, n_, pos.data(), velrho.data(), mk.data(), kind.data(), idp.data(),
                           excl.data(), stepper_.params().eos, nn_ ? visc.data() : nullptr,
-                          fibres_ ? orient.data() : nullptr, stepper_.params().orient.fibre_of_mk);
+                          fibres_ ? orient.data() : nullptr, stepper_.params().orient.fibre_of_mk,
+                          stepper_.snapshot_wrap());
   }
 
   // --- Backend for Stepper ---
@@ -294,6 +295,12 @@ template <class Real> class GpuEngine final : public Engine {
     prof_stop("sort: gather arrays", t0);
   }
 
+  // Particles flagged in the last step and not yet removed by a sort.
+  std::size_t pending_excluded() const {
+    refresh_pending();
+    return std::size_t(pending_[1] + pending_[2] + pending_[3]);
+  }
+
  private:
   double prof_start() const {
     if (!prof_.on()) return 0;
@@ -338,11 +345,6 @@ template <class Real> class GpuEngine final : public Engine {
       FSPH_CUDA(cudaMemcpyAsync(v.data(), tmp, std::size_t(n) * sizeof(T), cudaMemcpyDeviceToDevice));
     }
     v.resize(n);  // n never exceeds the old size: no reallocation
-  }
-  // Particles flagged in the last step and not yet removed by a sort.
-  std::size_t pending_excluded() const {
-    refresh_pending();
-    return std::size_t(pending_[1] + pending_[2] + pending_[3]);
   }
   // Counted on the device: the driver asks after every step, and copying the flags of every
   // particle would cost more than the count.

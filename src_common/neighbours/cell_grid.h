@@ -35,6 +35,16 @@ struct CellGrid {
   // particle's kind (ncells() <= kMaxCells: make_cell_grid refuses larger grids).
   FIBERSPH_INL CellPos cell_pos(const Vec3d& p, std::uint8_t kind = 0) const {
     const int c[3] = {coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)};
+    return cell_pos_at(p, c, kind);
+  }
+  // p relative to a given cell, the one it was sorted into and may since have left by a fraction
+  // of a cell (SymplecticSorts 1: the predictor keeps the last sort's cells).
+  FIBERSPH_INL CellPos cell_pos_in(const Vec3d& p, unsigned cell, std::uint8_t kind) const {
+    const unsigned nx = unsigned(n[0]), ny = unsigned(n[1]);
+    const int c[3] = {int(cell % nx), int((cell / nx) % ny), int(cell / (nx * ny))};
+    return cell_pos_at(p, c, kind);
+  }
+  FIBERSPH_INL CellPos cell_pos_at(const Vec3d& p, const int (&c)[3], std::uint8_t kind) const {
     return {float(p.x - (origin[0] + c[0] * cell_size(0))), float(p.y - (origin[1] + c[1] * cell_size(1))),
             float(p.z - (origin[2] + c[2] * cell_size(2))), index(c[0], c[1], c[2]) | unsigned(kind) << kCellBits};
   }

@@ -19,7 +19,7 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
                         const std::uint16_t* mk_, const std::uint8_t* kind_,
                         const std::uint32_t* idp_, const std::uint8_t* excl_, const TaitEos<Real>& eos,
                         const Real* visc_ = nullptr, const Sym3<Real>* orient_ = nullptr,
-                        const signed char* fibre_of_mk = nullptr) {
+                        const signed char* fibre_of_mk = nullptr, const DomainBox* wrap = nullptr) {
   std::vector<std::uint32_t> idp;
   std::vector<Vec3d> pos;
   std::vector<Vec3<Real>> vel;
@@ -30,7 +30,7 @@ Snapshot build_snapshot(double t, std::uint64_t step, std::size_t n, const Vec3d
   for (std::size_t i = 0; i < n; ++i) {
     if (excl_[i] != kKeep) continue;  // flagged in the last step: not part of the state any more
     idp.push_back(idp_[i]);
-    pos.push_back(pos_[i]);
+    pos.push_back(wrap ? wrap_periodic(pos_[i], *wrap) : pos_[i]);
     vel.push_back(velrho_[i].vel);
     rho.push_back(velrho_[i].rho);
     press.push_back(eos.pressure(velrho_[i].rho));

@@ -31,6 +31,13 @@ template <class Real> struct CellPosBody {
   FIBERSPH_INL void operator()(unsigned i) const { a.pc[i] = g.cell_pos(a.pos[i], a.kind[i]); }
 };
 
+// The same in the cells of the last sort (SymplecticSorts 1, before the predictor).
+template <class Real> struct CellKeepBody {
+  StateArrays<Real> a;
+  CellGrid g;
+  FIBERSPH_INL void operator()(unsigned i) const { a.pc[i] = g.cell_pos_in(a.pos[i], a.pc[i].cell(), a.kind[i]); }
+};
+
 template <class Real> struct PressureBody {
   StateArrays<Real> a;
   TaitEos<Real> eos;
@@ -308,17 +315,28 @@ template <class Real> struct OrientSymplecticBody {
 };
 
 // Wraps periodic axes (fluid and moving boundaries: a plate sliding along a periodic axis
-// stays in the period) and marks fluid particles that must be excluded.
+// stays in the period) and marks fluid particles that must be excluded. With wrap false
+// (SymplecticSorts 1) the wrap waits for the next sort (WrapBody): a particle keeps the cell
+// it was sorted into until then, and its image one period away would not lie there.
 template <class Real> struct CheckBody {
   StateArrays<Real> a;
   DomainBox domain;
   Real rho_min, rho_max;
+  bool wrap = true;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] == kKindFixedBound || a.excl[i] != kKeep) return;
-    a.pos[i] = wrap_periodic(a.pos[i], domain);
+    if (wrap) a.pos[i] = wrap_periodic(a.pos[i], domain);
     if (a.kind[i] != kKindFluid) return;
     const VelRho<Real> q = a.velrho[i];
     a.excl[i] = check_fluid_particle(a.pos[i], q.vel, q.rho, domain, rho_min, rho_max);
+  }
+};
+
+template <class Real> struct WrapBody {
+  StateArrays<Real> a;
+  DomainBox domain;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    if (a.kind[i] != kKindFixedBound) a.pos[i] = wrap_periodic(a.pos[i], domain);
   }
 };
 

@@ -2,6 +2,7 @@
 // written once for both engines. The Backend owns the arrays and provides:
 //   StateArrays<Real> arrays();            current pointers and count
 //   void sort_cells();                     sort by cell, drop excluded particles, rebuild ranges
+//   std::size_t pending_excluded();        particles flagged since the last sort
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
 //   template <class F> double max_over(unsigned n, const F& f);      max(0, f(0) .. f(n-1))
@@ -35,6 +36,9 @@ template <class Real, class Backend> class Stepper {
         imp_(implicit_settings(s.params)) {}
 
   bool symplectic() const { return s_.params.step_algorithm == 2; }
+  // Positions wait for their periodic wrap until the next sort (SymplecticSorts 1): snapshots
+  // wrap them on the way out. Null: they are wrapped already.
+  const DomainBox* snapshot_wrap() const { return sort_once() ? &s_.domain : nullptr; }
   StepInfo step(double t) { return symplectic() ? step_symplectic(t) : step_verlet(t); }
   // dt statistics (the backend adds the exclusion counts).
   const EngineCounters& dt_counters() const { return c_; }
@@ -132,15 +136,37 @@ template <class Real, class Backend> class Stepper {
 
   void check() {
     const StateArrays<Real> a = b_.arrays();
-    b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max)});
+    b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max),
+                                     !sort_once()});
   }
+
+  // SymplecticSorts 1, as DualSPHysics: one sort a step, before the corrector; the predictor
+  // keeps the cells of the last sort. A pair that drifted further apart than the cells scanned
+  // is missed: only pairs within a step's displacement of the support's edge, where the kernel
+  // is nearly zero.
+  bool sort_once() const { return symplectic() && s_.params.symplectic_sorts == 1; }
 
   // Sort into cells; single precision then rebuilds the cell-relative positions.
   void sort() {
+    if (sort_once()) {  // the periodic wrap that check() left for now
+      const StateArrays<Real> a = b_.arrays();
+      b_.for_each(a.n, WrapBody<Real>{a, s_.domain});
+    }
     b_.sort_cells();
+    sorted_ = true;
     if constexpr (sizeof(Real) == sizeof(float)) {
       const StateArrays<Real> a = b_.arrays();
       b_.for_each(a.n, CellPosBody<Real>{a, b_.grid()});
+    }
+  }
+
+  // SymplecticSorts 1 before the predictor: the last sort's cells, the positions of now. A step
+  // with particles flagged for exclusion sorts instead: they must leave before they interact.
+  void sort_or_keep_cells() {
+    if (!sort_once() || !sorted_ || b_.pending_excluded() != 0) return sort();
+    if constexpr (sizeof(Real) == sizeof(float)) {
+      const StateArrays<Real> a = b_.arrays();
+      b_.for_each(a.n, CellKeepBody<Real>{a, b_.grid()});
     }
   }
 
@@ -170,7 +196,7 @@ template <class Real, class Backend> class Stepper {
   }
 
   StepInfo step_symplectic(double t) {
-    sort();
+    sort_or_keep_cells();
     StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, SaveStartBody<Real>{a});
     if (orient_) b_.for_each(a.n, OrientSaveStartBody<Real>{a});
@@ -290,6 +316,7 @@ template <class Real, class Backend> class Stepper {
   double dt_pre_;
   int last_limit_ = kDtCourant;
   int verlet_count_ = 0;
+  bool sorted_ = false;  // a sort has run (SymplecticSorts 1 keeps its cells)
   bool orient_;  // the case has fibres: integrate the orientation tensor
   bool implicit_;  // ViscoImplicit: backward-Euler viscous term
   ImplicitSolver<Real, Backend> imp_;

@@ -227,6 +227,7 @@ TEST(CaseReader, ReadsEverySection) {
   const Parameters& p = c.params;
   EXPECT_EQ(p.step_algorithm, 2);
   EXPECT_EQ(p.verlet_steps, 30);
+  EXPECT_EQ(p.symplectic_sorts, 2);  // the default: a sort before the predictor and the corrector
   EXPECT_EQ(p.kernel, 1);
   EXPECT_EQ(p.visco_treatment, 3);
   EXPECT_DOUBLE_EQ(p.visco, 1e-6);
@@ -422,6 +423,7 @@ TEST(CaseReader, InlineBrokenVariants) {
       {R"(key="TimeMax" value="1.5")", R"(key="TimeMax" value="0")", "parameter", "value", "> 0"},
       {R"(key="TimeOut" value="0.01")", R"(key="TimeOut" value="-1")", "parameter", "value", "> 0"},
       {R"(key="VerletSteps" value="30")", R"(key="VerletSteps" value="0")", "parameter", "value", ">= 1"},
+      {R"(key="VerletSteps" value="30")", R"(key="SymplecticSorts" value="3")", "parameter", "value", "1 (one cell sort a step"},
       {R"(key="Visco" value="1e-6")", R"(key="Visco" value="-1e-6")", "parameter", "value", ">= 0"},
       {R"(key="Visco" value="1e-6")", R"(key="Visco" value="1e-6x")", "parameter", "value", "decimal"},
       {R"(key="ViscoImplicit" value="1")", R"(key="ViscoImplicit" value="2")", "parameter", "value", "1 (implicit"},

@@ -23,11 +23,11 @@ struct CaseRun {
   std::vector<Snapshot> snaps;
 };
 
-// A copy of xml_cases/<case_rel> with `from` (which must occur) replaced by `to`, written to a
+// A copy of xml_cases/<case_rel> (or of an absolute path) with `from` (which must occur) replaced by `to`, written to a
 // per-process temporary file; returns its absolute path.
 inline std::string edited_case(const std::string& case_rel, const std::string& from, const std::string& to,
                                const std::string& tag) {
-  std::ifstream in(std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel);
+  std::ifstream in(case_rel[0] == '/' ? case_rel : std::string(FIBERSPH_SOURCE_DIR) + "/xml_cases/" + case_rel);
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();

@@ -61,3 +61,23 @@ TEST(Validation, PoiseuilleImplicitMatchesSeriesSolution) {
   EXPECT_LT(r.outcome.steps, 300u);
   expect_series(r, "poiseuille implicit");
 }
+
+// SymplecticSorts 1: the predictor keeps the last sort's cells, so the periodic wrap waits for
+// the next sort; the fastest particles cross the 16-dp period twice, and snapshots hold wrapped positions.
+TEST(Validation, PoiseuilleSymplecticOneSortMatchesSeriesSolution) {
+  const std::string file = test::edited_case("poiseuille2d_Def.xml", R"(<parameter key="XPeriodicIncZ" value="0" />)",
+                                             R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="SymplecticSorts" value="1" />)",
+                                             "poiseuille_sort1");
+  const test::CaseRun r = test::run_case(file, {}, "poiseuille_sort1");
+  std::remove(file.c_str());
+  expect_series(r, "poiseuille one sort");
+  const DomainBox& d = r.setup.domain;
+  ASSERT_TRUE(d.periodic[0]);
+  for (const Snapshot& s : r.snaps) {
+    const auto* pos = s.find("pos");
+    for (std::size_t i = 0; i < s.np; ++i) {
+      ASSERT_GE(pos->get(i, 0), d.min[0]) << "t=" << s.time;
+      ASSERT_LT(pos->get(i, 0), d.max[0]) << "t=" << s.time;
+    }
+  }
+}

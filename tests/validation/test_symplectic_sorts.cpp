@@ -1,0 +1,94 @@
+// SymplecticSorts 1 (one cell sort a step, before the corrector, as DualSPHysics) against the
+// default two, on the 2-D dam break: the same flow, and, with a density range that the impact
+// leaves, the same exclusions (a step with exclusions pending sorts before the predictor instead).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "run_case.h"
+
+using namespace fsph;
+
+namespace {
+constexpr double kDp = 0.04;
+
+test::CaseRun run_dam(int sorts, bool double_precision, double tmax, const char* rho_max, const char* tag) {
+  std::string file = test::edited_case("dambreak2d_koshizuka_Def.xml", R"(key="RhopOutMax" value="1300")",
+                                       std::string(R"(key="RhopOutMax" value=")") + rho_max + "\"", tag);
+  if (sorts == 1) {
+    const std::string once = test::edited_case(file, R"(<parameter key="StepAlgorithm" value="2")",
+                                               R"(<parameter key="SymplecticSorts" value="1" /><parameter key="StepAlgorithm" value="2")",
+                                               std::string(tag) + "_once");
+    std::remove(file.c_str());
+    file = once;
+  }
+  RunOverrides ov;
+  ov.dp = kDp;
+  ov.tmax = tmax;
+  test::CaseRun r = test::run_case(file, ov, tag, double_precision);
+  std::remove(file.c_str());
+  return r;
+}
+
+// Largest difference over the particles both final snapshots hold: positions over dp,
+// velocities over the largest speed, densities over rho0 = 1000.
+double difference(const Snapshot& a, const Snapshot& b) {
+  std::map<double, std::size_t> at;
+  const auto* ib = b.find("idp");
+  for (std::size_t i = 0; i < b.np; ++i) at[ib->get(i)] = i;
+  const auto *ia = a.find("idp"), *pa = a.find("pos"), *pb = b.find("pos"), *va = a.find("vel"), *vb = b.find("vel");
+  const auto *ra = a.find("rho"), *rb = b.find("rho");
+  double vmax = 0;
+  for (std::size_t i = 0; i < a.np; ++i)
+    for (int c = 0; c < 3; ++c) vmax = std::max(vmax, std::abs(va->get(i, c)));
+  double d = 0;
+  for (std::size_t i = 0; i < a.np; ++i) {
+    const auto it = at.find(ia->get(i));
+    if (it == at.end()) continue;
+    const std::size_t j = it->second;
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, std::abs(pa->get(i, c) - pb->get(j, c)) / kDp);
+      d = std::max(d, std::abs(va->get(i, c) - vb->get(j, c)) / vmax);
+    }
+    d = std::max(d, std::abs(ra->get(i) - rb->get(j)) / 1000.0);
+  }
+  return d;
+}
+}  // namespace
+
+// Before the front meets the far wall (0.3 s), while single against double still measures rounding.
+TEST(Validation, SymplecticOneSortAgreesWithTwoSorts) {
+  const test::CaseRun two = run_dam(2, true, 0.3, "1300", "sorts2_double"), once = run_dam(1, true, 0.3, "1300", "sorts1_double");
+  const test::CaseRun two_single = run_dam(2, false, 0.3, "1300", "sorts2_single");
+  const test::CaseRun once_single = run_dam(1, false, 0.3, "1300", "sorts1_single");
+  for (const test::CaseRun* r : {&two, &once, &two_single, &once_single}) {
+    ASSERT_TRUE(r->outcome.ok) << r->outcome.status;
+    ASSERT_FALSE(r->snaps.empty());
+  }
+  // In double, one sort a step only reorders the sums (and would miss a pair drifting across the
+  // support's edge): far below what single precision changes. In single, the positions relative
+  // to the kept cells round differently: within the precision's own error (single against double).
+  const double e_sd = difference(two_single.snaps.back(), two.snaps.back());
+  const double d_double = difference(once.snaps.back(), two.snaps.back());
+  const double d_single = difference(once_single.snaps.back(), two.snaps.back());
+  std::printf("E_sd %.3g; one sort against two: double %.3g, single against double %.3g\n", e_sd, d_double, d_single);
+  EXPECT_LT(e_sd, 1e-3);  // still rounding, not the flow's chaos
+  EXPECT_LT(d_double, 1e-3 * e_sd);
+  EXPECT_LT(d_single, 2 * e_sd);
+}
+
+// RhopOutMax 1020: the impact on the far wall (0.4-0.8 s) excludes particles every few steps.
+TEST(Validation, SymplecticOneSortExcludesLikeTwoSorts) {
+  const test::CaseRun two = run_dam(2, true, 0.8, "1020", "sorts2_excl"), once = run_dam(1, true, 0.8, "1020", "sorts1_excl");
+  for (const test::CaseRun* r : {&two, &once}) {
+    ASSERT_TRUE(r->outcome.ok) << r->outcome.status;
+    ASSERT_FALSE(r->snaps.empty());
+  }
+  const double n0 = double(two.snaps.front().np), n2 = double(two.snaps.back().np), n1 = double(once.snaps.back().np);
+  std::printf("particles at 0.8 s: %.0f with two sorts, %.0f with one (of %.0f)\n", n2, n1, n0);
+  EXPECT_LT(n2, n0 - 10);  // exclusions happened, or the path went untested
+  EXPECT_NEAR(n0 - n1, n0 - n2, 0.2 * (n0 - n2));
+}
