@@ -44,6 +44,15 @@ void expect_series(const test::CaseRun& r, const char* label) {
   }
 }
 
+// The case with `extra` parameters added.
+test::CaseRun run_with(const std::string& extra, const std::string& tag) {
+  const std::string at = R"(<parameter key="XPeriodicIncZ" value="0" />)";
+  const std::string file = test::edited_case("poiseuille2d_Def.xml", at, at + extra, tag);
+  test::CaseRun r = test::run_case(file, {}, tag);
+  std::remove(file.c_str());
+  return r;
+}
+
 }  // namespace
 
 TEST(Validation, PoiseuilleMatchesSeriesSolution) {
@@ -53,11 +62,7 @@ TEST(Validation, PoiseuilleMatchesSeriesSolution) {
 // The Newtonian laminar term solved implicitly (mu = rho nu in the same operator): the Courant
 // step, 90x the explicit viscous one (218 steps instead of 2e4), stays within 0.5 % of the series.
 TEST(Validation, PoiseuilleImplicitMatchesSeriesSolution) {
-  const std::string file = test::edited_case("poiseuille2d_Def.xml", R"(<parameter key="XPeriodicIncZ" value="0" />)",
-                                             R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="ViscoImplicit" value="1" />)",
-                                             "poiseuille_implicit");
-  const test::CaseRun r = test::run_case(file, {}, "poiseuille_implicit");
-  std::remove(file.c_str());
+  const test::CaseRun r = run_with(R"(<parameter key="ViscoImplicit" value="1" />)", "poiseuille_implicit");
   EXPECT_LT(r.outcome.steps, 300u);
   expect_series(r, "poiseuille implicit");
 }
@@ -65,11 +70,7 @@ TEST(Validation, PoiseuilleImplicitMatchesSeriesSolution) {
 // SymplecticSorts 1: the predictor keeps the last sort's cells, so the periodic wrap waits for
 // the next sort; the fastest particles cross the 16-dp period twice, and snapshots hold wrapped positions.
 TEST(Validation, PoiseuilleSymplecticOneSortMatchesSeriesSolution) {
-  const std::string file = test::edited_case("poiseuille2d_Def.xml", R"(<parameter key="XPeriodicIncZ" value="0" />)",
-                                             R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="SymplecticSorts" value="1" />)",
-                                             "poiseuille_sort1");
-  const test::CaseRun r = test::run_case(file, {}, "poiseuille_sort1");
-  std::remove(file.c_str());
+  const test::CaseRun r = run_with(R"(<parameter key="SymplecticSorts" value="1" />)", "poiseuille_sort1");
   expect_series(r, "poiseuille one sort");
   const DomainBox& d = r.setup.domain;
   ASSERT_TRUE(d.periodic[0]);
