@@ -141,9 +141,9 @@ template <class Real, class Backend> class Stepper {
   }
 
   // SymplecticSorts 1, as DualSPHysics: one sort a step, before the corrector; the predictor
-  // keeps the cells of the last sort. A pair that drifted further apart than the cells scanned
-  // is missed: only pairs within a step's displacement of the support's edge, where the kernel
-  // is nearly zero.
+  // keeps the cells of the last sort. The scan bounds distances by the cells, which a particle
+  // may have left by a step's displacement: a pair that close to the support's edge, where the
+  // kernel is nearly zero, can be missed.
   bool sort_once() const { return symplectic() && s_.params.symplectic_sorts == 1; }
 
   // Sort into cells; single precision then rebuilds the cell-relative positions.
