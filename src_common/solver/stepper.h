@@ -38,7 +38,7 @@ template <class Real, class Backend> class Stepper {
   bool symplectic() const { return s_.params.step_algorithm == 2; }
   // Positions wait for their periodic wrap until the next sort (SymplecticSorts 1): snapshots
   // wrap them on the way out. Null: they are wrapped already.
-  const DomainBox* snapshot_wrap() const { return sort_once() ? &s_.domain : nullptr; }
+  const DomainBox* snapshot_wrap() const { return wrap_deferred() ? &s_.domain : nullptr; }
   StepInfo step(double t) { return symplectic() ? step_symplectic(t) : step_verlet(t); }
   // dt statistics (the backend adds the exclusion counts).
   const EngineCounters& dt_counters() const { return c_; }
@@ -137,7 +137,7 @@ template <class Real, class Backend> class Stepper {
   void check() {
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max),
-                                     !sort_once()});
+                                     !wrap_deferred()});
   }
 
   // SymplecticSorts 1, as DualSPHysics: one sort a step, before the corrector; the predictor
@@ -145,10 +145,15 @@ template <class Real, class Backend> class Stepper {
   // may have left by a step's displacement: a pair that close to the support's edge, where the
   // kernel is nearly zero, can be missed.
   bool sort_once() const { return symplectic() && s_.params.symplectic_sorts == 1; }
+  // The periodic wrap then waits for the next sort; without a periodic axis there is none to wait.
+  bool wrap_deferred() const {
+    const int* p = s_.domain.periodic;
+    return sort_once() && (p[0] || p[1] || p[2]);
+  }
 
   // Sort into cells; single precision then rebuilds the cell-relative positions.
   void sort() {
-    if (sort_once()) {  // the periodic wrap that check() left for now
+    if (wrap_deferred()) {  // the periodic wrap that check() left for now
       const StateArrays<Real> a = b_.arrays();
       b_.for_each(a.n, WrapBody<Real>{a, s_.domain});
     }
