@@ -29,7 +29,7 @@ namespace {
 unsigned block_setting() {
   const char* v = std::getenv("FIBERSPH_GPU_BLOCK");
   const int b = v ? std::atoi(v) : 0;
-#ifdef FIBERSPH_PAIR_BUFFER_SHARED
+#if defined(FIBERSPH_PAIR_BUFFER_SHARED) || defined(FIBERSPH_PAIR_BUFFER_VEC)
   if (b > int(kSharedBufferBlock)) {
     std::fprintf(stderr, "warning: FIBERSPH_GPU_BLOCK=%d ignored: this build's pair buffer takes blocks of at most %u\n", b,
                  kSharedBufferBlock);

@@ -135,7 +135,27 @@ constexpr bool kBufferPairs = false;  // the host may ask for the buffer (a test
 #endif
 constexpr int kPairBuffer = FIBERSPH_PAIR_BUFFER_SIZE;
 constexpr unsigned kSharedBufferBlock = 128;
-#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_SHARED)
+// FIBERSPH_PAIR_BUFFER_VEC keeps each entry's float distance with it (16 B, shared memory), so the flush
+// does not rebuild the pair (decode, row base, reload, distance: about 25 instructions a pair).
+#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_VEC)
+struct PairBuffer {
+  float4* p;
+  unsigned stride;
+  __device__ PairBuffer() {
+    __shared__ float4 s[kPairBuffer * kSharedBufferBlock];
+    p = s + threadIdx.x;
+    stride = blockDim.x;
+  }
+  FIBERSPH_INL void put(int k, unsigned j, const Vec3<float>& d) {
+    p[unsigned(k) * stride] = make_float4(d.x, d.y, d.z, __uint_as_float(j));
+  }
+  FIBERSPH_INL unsigned get(int k, Vec3<float>& d) const {
+    const float4 e = p[unsigned(k) * stride];
+    d = {e.x, e.y, e.z};
+    return __float_as_uint(e.w);
+  }
+};
+#elif defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_SHARED)
 struct PairBuffer {
   unsigned* p;
   unsigned stride;
@@ -183,6 +203,13 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const auto wrap_y = [&](int cy) { return cy < 0 ? cy + g.n[1] : (cy >= g.n[1] ? cy - g.n[1] : cy); };
   // base - cell_j is the x cell offset c_i - c_j of a neighbour in row dy of the current plane.
   const auto flush = [&]() {
+#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_VEC)
+    for (int k = 0; k < nbuf; ++k) {
+      Vec3<float> d;
+      const unsigned j = buf.get(k, d);
+      f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
+    }
+#else
     for (int k = 0; k < nbuf; ++k) {
       const unsigned j = buf[k] & kMaxNeighbourIndex;
       const int dy = int(buf[k] >> kRowShift) + lo[1];
@@ -190,6 +217,7 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       const Vec3<float> d = dist(pc[j], base, pi.y - float(dy) * sy);
       f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
     }
+#endif
     nbuf = 0;
   };
   // Candidates j in [b, e) of row dy, x offsets from base. Direct: handed over at once (a cell of
@@ -210,7 +238,12 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
       if (r2 < support2 && j != i) {
         if (Buffered && !direct) {
+#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_VEC)
+          buf.put(nbuf++, j, d);
+          (void)tag;
+#else
           buf[nbuf++] = j | tag;
+#endif
           if (nbuf == kPairBuffer) flush();
         } else {
           f(j, d, r2);  // no warp to keep together on the CPU: the same pairs in the same order, at once
