@@ -5,7 +5,9 @@ hydrostatic per column (rhopgradient 2). The pile's base stress rho g h |h'| is 
 S = 1 is Roussel & Coussot's shape, which a yield-stress layer holds at its limit; S < 1 is flatter and
 must stay; S > 1 is steeper and must spread to at least the relation's R. What the solver does with
 each says whether its numerics hold a layer more (or less) firmly than the law (bench/results/slump_study.md).
-  slump_equilibrium.py case DP S OUT.xml [TIME_MAX]  writes the case (lattice planes every dp/2)
+  slump_equilibrium.py case DP S OUT.xml [TIME_MAX [STOP_RATIO]]  writes the case at dp (lattice planes every
+      dp/2), the run ending at TIME_MAX (default 2 s) or once the kinetic energy is below STOP_RATIO of its
+      peak (default 0: never)
   slump_equilibrium.py measure RUN_DIR MEASURE_BIN   R(t) against the relation for the run's volume
 """
 import json
@@ -19,7 +21,7 @@ OMEGA = 5.5e-3  # m^3, the Abrams cone's
 K = 2 * TAU / (RHO * G)  # h^2 = K (R - r) at the yield limit
 
 
-def case(dp, stress, out, tmax):
+def case(dp, stress, out, tmax, stop):
     k = stress * K
     r0 = (15 * OMEGA / (8 * math.pi * math.sqrt(k))) ** 0.4  # Omega = (8 pi / 15) sqrt(k) R^(5/2)
     src = open("xml_cases/slump3d_Def.xml").read()
@@ -45,9 +47,10 @@ def case(dp, stress, out, tmax):
     s = s.replace('<pointmin x="-0.45" y="-0.45" z="-0.05" />',
                   '<pointref x="0" y="0" z="0" />\n<pointmin x="-0.45" y="-0.45" z="-0.05" />')
     s = re.sub(r'<parameter key="TimeMax" value="[^"]*"', f'<parameter key="TimeMax" value="{tmax}"', s)
-    s = re.sub(r'<parameter key="StopKineticRatio" value="[^"]*"', '<parameter key="StopKineticRatio" value="0"', s)
+    s = re.sub(r'<parameter key="StopKineticRatio" value="[^"]*"', f'<parameter key="StopKineticRatio" value="{stop}"', s)
+    s = re.sub(r'<definition dp="[^"]*">', f'<definition dp="{dp}">', s)
     s = s.replace('z="default + 300%"', 'z="default + 100%"')
-    for want in ['fluid="2"', "<pointref", f'value="{tmax}"', '"StopKineticRatio" value="0"']:
+    for want in ['fluid="2"', "<pointref", f'value="{tmax}"', f'"StopKineticRatio" value="{stop}"', f'<definition dp="{dp}">']:
         if want not in s:
             sys.exit(f"slump_equilibrium.py: the case edit for {want} did not match")
     if "<motion>" in s or "mk=\"1\"" in s:
@@ -74,7 +77,8 @@ def measure(run, measure_bin):
 
 if __name__ == "__main__":
     if len(sys.argv) >= 5 and sys.argv[1] == "case":
-        case(float(sys.argv[2]), float(sys.argv[3]), sys.argv[4], sys.argv[5] if len(sys.argv) > 5 else "2")
+        case(float(sys.argv[2]), float(sys.argv[3]), sys.argv[4], sys.argv[5] if len(sys.argv) > 5 else "2",
+             sys.argv[6] if len(sys.argv) > 6 else "0")
     elif len(sys.argv) == 4 and sys.argv[1] == "measure":
         measure(sys.argv[2], sys.argv[3])
     else:
