@@ -4,7 +4,7 @@
 #  1. meanwhile on one card: the plastic wall's CPU/GPU parity (bench/plastic_wall_parity.sh, issue 4) and
 #     the thin-layer piles relaxing to rest (bench/slump_equilibrium_device.sh, EQ_SPECS, issue 4);
 #  2. alone on the card: the builds' timings and the variants' bits (bench/gpu_pending.sh, TIMING_SPECS);
-#  3. SymplecticSorts 1 parity and timing (bench/sort_once_device.sh), if time is left.
+#  3. SymplecticSorts 1 parity and timing (bench/sort_once_device.sh) in the last SORT_S seconds (0: none).
 #   LIM=540 bench/gpu_call.sh
 set -u
 cd "$(dirname "$0")/.."
@@ -12,9 +12,9 @@ cd "$(dirname "$0")/.."
 O=${OUT:-/tmp/fsph_out} && mkdir -p "$O"
 LIM=${LIM:-540}
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$O/gpu.txt"
-(OUT=$O SPECS="${EQ_SPECS:-3:0.01 3:0.007 1.5:0.007}" TMAX=${EQ_TMAX:-10} LIMIT_S=${EQ_LIMIT_S:-300} \
+[ "${EQ_SPECS-}" = none ] || (OUT=$O SPECS="${EQ_SPECS:-3:0.01 3:0.007 1.5:0.007}" TMAX=${EQ_TMAX:-10} LIMIT_S=${EQ_LIMIT_S:-300} \
   bench/slump_equilibrium_device.sh > "$O/eq.txt" 2>&1; echo "eq exit $? t=$SECONDS" >> "$O/eq.txt") &
-eq=$!
+eq=$!  # EQ_SPECS=none: no piles
 OUT=$O/pwall bench/plastic_wall_parity.sh > "$O/pwall.txt" 2>&1
 echo "pwall exit $? t=$SECONDS" >> "$O/pwall.txt"
 tail -8 "$O/pwall.txt"
@@ -22,8 +22,8 @@ wait $eq
 cat "$O/eq.txt"
 SPECS="${TIMING_SPECS:-new:.devbin:2 main:.devbin_old:2 vec16:.devbin_vec16:2 smem32:.devbin_smem32:2 irho:.devbin_irho:2 fm:.devbin_fm:2}" \
   SAME_BITS="${SAME_BITS-irho:.devbin_irho smem32:.devbin_smem32 vec16:.devbin_vec16}" NCU=0 PARITY=0 COARSE=0 FINE=0 END=0 \
-  OUT=$O timeout $((LIM - 150 - SECONDS)) bash bench/gpu_pending.sh 2>&1 | tail -30
+  OUT=$O timeout $((LIM - ${SORT_S:-140} - 10 - SECONDS)) bash bench/gpu_pending.sh 2>&1 | tail -30
 echo "timings t=$SECONDS"
 L=$((LIM - 10 - SECONDS))
-[ $L -gt 60 ] && { OUT=$O/sort1 timeout $L bench/sort_once_device.sh > "$O/sort1.txt" 2>&1; echo "sort1 exit $? t=$SECONDS" >> "$O/sort1.txt"; tail -12 "$O/sort1.txt"; }
+[ "${SORT_S:-140}" -gt 0 ] && [ $L -gt 60 ] && { OUT=$O/sort1 timeout $L bench/sort_once_device.sh > "$O/sort1.txt" 2>&1; echo "sort1 exit $? t=$SECONDS" >> "$O/sort1.txt"; tail -12 "$O/sort1.txt"; }
 ls -R "$O" | head -40
