@@ -16,9 +16,11 @@ import re
 import subprocess
 import sys
 
-RHO, TAU, G = 2300.0, 50.0, 9.81
+import slump_relation as relation
+
+RHO, TAU = 2300.0, 50.0  # xml_cases/slump3d_Def.xml's concrete, which the pile is drawn for
 OMEGA = 5.5e-3  # m^3, the Abrams cone's
-K = 2 * TAU / (RHO * G)  # h^2 = K (R - r) at the yield limit
+K = 2 * TAU / (RHO * relation.G)  # h^2 = K (R - r) at the yield limit
 
 
 def case(dp, stress, out, tmax, stop):
@@ -62,8 +64,8 @@ def case(dp, stress, out, tmax, stop):
 def measure(run, measure_bin):
     j = json.load(open(f"{run}/run.json"))
     c = j["constants"]
-    omega = (j["particles"]["fluid"] - j["excluded"]["total"]) * c["massfluid"] / c["rho0"]
-    r_rc = (225 * RHO * G * omega ** 2 / (128 * math.pi ** 2 * TAU)) ** 0.2
+    omega = relation.plate_volume(j)  # no mould: nothing on it
+    r_rc = relation.radius(c["rho0"], j["rheology"]["phases"][0]["yield_stress_pa"], omega)
     rows = subprocess.run([measure_bin, "spread", run], check=True, capture_output=True, text=True).stdout.split()
     print(f"# dp {c['dp']}, {j['particles']['fluid']} fluid particles, Omega {omega * 1e3:.3f} L, "
           f"R_rc {r_rc:.4f} m, {j['steps']} steps, {j['step_seconds']:.0f} s; {j['status'][:60]}")

@@ -24,6 +24,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
 from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
+import slump_relation as relation  # noqa: E402
 
 KIND_MOVING, KIND_FLUID = 1, 2
 
@@ -33,7 +34,7 @@ def profile(out, bin_dp=2.0, fit=(0.1, 0.8)):
     c = j["constants"]
     tau = j["rheology"]["phases"][0]["yield_stress_pa"]
     rho, dp, vol = c["rho0"], c["dp"], c["massfluid"] / c["rho0"]
-    g = 9.81
+    g = relation.G
     s = read_snapshot(list_snapshots(out)[-1])
     pos, kind = s.fields["pos"].astype(float), s.fields["kind"]
     moving = pos[kind == KIND_MOVING]
@@ -42,7 +43,7 @@ def profile(out, bin_dp=2.0, fit=(0.1, 0.8)):
     cx, cy = p[:, 0].mean(), p[:, 1].mean()
     r = np.hypot(p[:, 0] - cx, p[:, 1] - cy)
     omega = len(p) * vol
-    r_rc = (225 * rho * g * omega ** 2 / (128 * math.pi ** 2 * tau)) ** 0.2
+    r_rc = relation.radius(rho, tau, omega)
     dr = bin_dp * dp
     edges = np.arange(0, r.max() + dr, dr)
     counts, _ = np.histogram(r, edges)
@@ -73,7 +74,7 @@ def profile(out, bin_dp=2.0, fit=(0.1, 0.8)):
     _, r_line, sa = best
     tau_eff = sa ** 2 * rho * g / 2
     return dict(pos=p, t=s.time, dp=dp, particles=len(p), omega=omega, tau=tau, r_rc=r_rc,
-                h0_rc=math.sqrt(2 * tau * r_rc / (rho * g)), r_edge=r_edge, tau_eff=tau_eff,
+                h0_rc=relation.centre_height(rho, tau, r_rc), r_edge=r_edge, tau_eff=tau_eff,
                 r_line=r_line, h_centre=h[:2].mean(), mid=mid, h=h, rho=rho, g=g)
 
 

@@ -3,7 +3,9 @@
 snapshot) against Roussel & Coussot's thin-layer stoppage relation
 tau_y = 225 rho g Omega^2 / (128 pi^2 R^5), Omega = mass of the fluid on the plate / rho0.
 usage: slump_spread.py OUTDIR MEASURE_BIN LABEL   (prints the header with --header)"""
-import json, math, subprocess, sys
+import json, subprocess, sys
+
+import slump_relation as relation
 
 HEADER = ("label,engine,precision,dp,m_s,particles,fluid,steps,t_end_s,stopped,ke_last_to_peak,"
           "radius_m,radius_min_m,radius_max_m,diameter_x_m,diameter_y_m,height_m,radius_rc_m,error_pct,"
@@ -23,10 +25,7 @@ def main():
     rows = subprocess.run([measure, "spread", out], check=True, capture_output=True, text=True).stdout.split()
     last = [float(x) for x in rows[-1].split(",")]
     on_mould = int(last[7])
-    c = j["constants"]
-    omega = (j["particles"]["fluid"] - j["excluded"]["total"] - on_mould) * c["massfluid"] / c["rho0"]
-    g = 9.81
-    r_rc = (225 * rho * g * omega ** 2 / (128 * math.pi ** 2 * tau)) ** 0.2
+    r_rc = relation.radius(rho, tau, relation.plate_volume(j, on_mould))
     radius = last[1]
     ke = j["kinetic_energy"]
     imp = j.get("implicit_viscosity", {}).get("iterations_per_step", {}).get("mean", 0)
@@ -34,6 +33,6 @@ def main():
           f"{j['particles']['fluid']},{j['steps']},{j['simulated_time']:.4f},"
           f"{int(j['status'].startswith('completed: the flow stopped'))},{ke['last_to_peak']:.3g},"
           f"{radius:.4f},{last[2]:.4f},{last[3]:.4f},{last[4]:.4f},{last[5]:.4f},{last[6]:.4f},{r_rc:.4f},"
-          f"{100 * (radius / r_rc - 1):.2f},{math.sqrt(2 * tau * r_rc / (rho * g)):.4f},{j['step_seconds']:.1f},{imp:.2f},{on_mould}")
+          f"{100 * (radius / r_rc - 1):.2f},{relation.centre_height(rho, tau, r_rc):.4f},{j['step_seconds']:.1f},{imp:.2f},{on_mould}")
 
 main()
