@@ -12,7 +12,6 @@ OUT=${OUT:-/tmp/fsph_out}
 W=/tmp/fsph_work
 mkdir -p "$OUT" "$W"
 STEPS=${PARITY_STEPS:-300}
-export FIBERSPH_GPU_TRIAL=1  # the GPU also runs what it refuses until this parity is recorded (gpu_engine.cu)
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
 echo "== parity ($STEPS steps)"
 status=0

@@ -39,27 +39,32 @@ if [ "${NCU:-1}" = 1 ]; then
 fi
 SAME_BITS=${SAME_BITS-$(for v in $variants; do printf '%s:.devbin_%s ' "$v" "$v"; done)}
 [ -n "$SAME_BITS" ] && { bench/gpu_same_bits.sh new:.devbin $SAME_BITS | tail -20; elapsed; }
-(OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=${FINE:-1} REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
-  bench/slump_device.sh > "$R/slump.out" 2>&1) &
-slump=$!
-(while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
-copier=$!
+slumps=$([ "${COARSE:-1}${FINE:-1}" = 00 ] && echo 0 || echo 1)  # COARSE=0 FINE=0: no slump stage, no files for it
+if [ "$slumps" = 1 ]; then
+  (OUT=$R SPEEDS_A="${SPEEDS_A:-0.3 0.1}" COARSE=${COARSE:-1} FINE=${FINE:-1} REST=${REST:-6} LIMIT_S=$(( ${END:-560} - $(date +%s) + T0 )) \
+    bench/slump_device.sh > "$R/slump.out" 2>&1) &
+  slump=$!
+  (while sleep 10; do cp /tmp/slump_device/slump.csv "$OUT/" 2>/dev/null; done) > /dev/null 2>&1 &
+  copier=$!
+fi
 if [ "${PARITY:-1}" = 1 ]; then
   CASES="$(ls xml_cases/*_Def.xml)" OUT=$R/parity bench/plastic_wall_parity.sh > "$OUT/parity.txt" 2>&1
   echo "parity exit status $?"
   grep -i "fail" "$OUT/parity.txt" | head
   elapsed
 fi
-wait $slump
-kill $copier
-tail -12 "$R/slump.out"
-cp /tmp/slump_device/slump.csv "$R/slump_device.tgz" "$OUT/" 2>/dev/null
-mkdir -p "$R/shapes"
-for d in /tmp/sl_*/*/slump_*/; do
-  n=$(basename "$d")
-  cp "$d/run.json" "$R/shapes/$n.json"
-  python3 bench/slump_profile.py "$d" --bin 1.5 --save "$R/shapes/$n.npz" | grep "^#"
-done 2>&1 | tee "$OUT/slump_profiles.txt"
-tar czf "$OUT/slump_shapes.tgz" -C "$R" shapes
+if [ "$slumps" = 1 ]; then
+  wait $slump
+  kill $copier
+  tail -12 "$R/slump.out"
+  cp /tmp/slump_device/slump.csv "$R/slump_device.tgz" "$OUT/" 2>/dev/null
+  mkdir -p "$R/shapes"
+  for d in /tmp/sl_*/*/slump_*/; do
+    n=$(basename "$d")
+    cp "$d/run.json" "$R/shapes/$n.json"
+    python3 bench/slump_profile.py "$d" --bin 1.5 --save "$R/shapes/$n.npz" | grep "^#"
+  done 2>&1 | tee "$OUT/slump_profiles.txt"
+  tar czf "$OUT/slump_shapes.tgz" -C "$R" shapes
+fi
 elapsed
 ls "$OUT"

@@ -15,7 +15,7 @@ for form in verlet_cubic symplectic_wendland; do
   for spec in "$@"; do
     IFS=: read -r label bin <<< "$spec"
     d="$W/$form.$label"
-    LD_LIBRARY_PATH="$PWD/$bin/lib" FIBERSPH_GPU_TRIAL=1 "$bin/fibersph" "$c" "$d" -"${ENGINE:-gpu}" --precision single \
+    LD_LIBRARY_PATH="$PWD/$bin/lib" "$bin/fibersph" "$c" "$d" -"${ENGINE:-gpu}" --precision single \
       --dp "${DP:-0.01}" --max-steps "${STEPS:-300}" --tout 0.05 --quiet > "$d.log" 2>&1 \
       || { echo "$form $label: run failed: $(tail -1 "$d.log")"; status=1; continue; }
     n=$(ls "$d"/part_*.fsph | wc -l)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # On the device machine: CPU/GPU parity of the plastic wall model (ViscoBoundPlasticSlipLength) on
 # the implicit case of xml_cases/ and on the explicit Bingham dam break given the same wall model,
-# both through bench/gpu_check.sh (parity only; it sets FIBERSPH_GPU_TRIAL=1, which lets the GPU engine run
-# the model it refuses until this parity is recorded). .devbin carried. CASES (default the implicit
-# plastic-wall case) are run with the explicit one: bench/gpu_pending.sh gives every case.
+# both through bench/gpu_check.sh (parity only; passed on an H100 on 2026-12-22, bench/results/gpu_parity.md).
+# .devbin carried. CASES (default the implicit plastic-wall case) are run with the explicit one:
+# bench/gpu_pending.sh gives every case.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p /tmp/pwall

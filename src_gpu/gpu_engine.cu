@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -29,13 +28,6 @@ namespace {
 unsigned block_setting() {
   const char* v = std::getenv("FIBERSPH_GPU_BLOCK");
   const int b = v ? std::atoi(v) : 0;
-#if defined(FIBERSPH_PAIR_BUFFER_SHARED) || defined(FIBERSPH_PAIR_BUFFER_VEC)
-  if (b > int(kSharedBufferBlock)) {
-    std::fprintf(stderr, "warning: FIBERSPH_GPU_BLOCK=%d ignored: this build's pair buffer takes blocks of at most %u\n", b,
-                 kSharedBufferBlock);
-    return 128u;
-  }
-#endif
   return b == 64 || b == 128 || b == 256 || b == 512 || b == 1024 ? unsigned(b) : 128u;
 }
 const unsigned kBlock = block_setting();
@@ -431,13 +423,7 @@ int gpu_device_count() {
 }
 
 std::unique_ptr<Engine> make_gpu_engine(const SimSetup& setup, const EngineOptions& opt) {
-  // Refused until a device parity run is recorded. The plastic wall is compiled in: the parity
-  // scripts (bench/gpu_check.sh, bench/plastic_wall_parity.sh) run it with FIBERSPH_GPU_TRIAL=1.
-  // The first moment is not compiled in.
-  const char* trial = std::getenv("FIBERSPH_GPU_TRIAL");
-  if (setup.wall_plastic_factor >= 0 && !(trial && std::string(trial) == "1"))
-    throw RunError("ViscoBoundPlasticSlipLength runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
-                   "run with -cpu or set ViscoBoundFactor alone");
+  // The first moment is not compiled in (no device parity run of it yet).
   if (setup.first_moment_correction())
     throw RunError("NNViscousFirstMoment 1 runs on the CPU engine only (its CPU/GPU parity has not been run yet); "
                    "run with -cpu or set NNViscousFirstMoment 0");

@@ -112,11 +112,13 @@ FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell
 // Two savings, neither of which changes a result bit (same pairs, same order, same arithmetic):
 // - each row of cells is cut to the chord of the support sphere: a row whose nearest point is
 //   beyond the support is skipped, the others lose the cells outside the sphere's x extent;
-// - in-support pairs are collected per plane of cells (one dz) and then handed to f in order: on
-//   the GPU the threads of a warp then run f together on real neighbours, instead of each idling
-//   through the candidates outside the support, and over a plane their counts differ less than
-//   over a row. An entry keeps its row (dy) in the top bits of j: at most kMaxNeighbourIndex.
-//   The CPU hands each pair over at once (same order, same result).
+// - on the GPU, in-support pairs are collected per row of cells and then handed to f in order, so
+//   that the threads of a warp run f together on real neighbours instead of each idling through
+//   the candidates outside the support. The CPU hands each pair over at once (same order).
+// Benchmark knobs (-D in CMAKE_CUDA_FLAGS, none changes a result bit): FIBERSPH_PAIR_BUFFER_SIZE
+// entries (default 32); FIBERSPH_FLUSH_PER_PLANE collects a whole plane (one dz) instead, which
+// evens the threads' counts but cost 1.6x on an H100 (bench/results/gpu_pair_buffer_variants.md).
+// An entry keeps its row (dy) in the top bits of j: at most kMaxNeighbourIndex particles.
 constexpr unsigned kRowShift = 29;
 constexpr unsigned kMaxNeighbourIndex = (1u << kRowShift) - 1;  // particles, and 2 reach + 1 <= 8
 #ifdef __CUDA_ARCH__
@@ -124,55 +126,21 @@ constexpr bool kBufferPairs = true;
 #else
 constexpr bool kBufferPairs = false;  // the host may ask for the buffer (a test of the device's path)
 #endif
-// Benchmark knobs of the device's pair buffer, fixed at compile time (-D in CMAKE_CUDA_FLAGS; none
-// changes a result bit): FIBERSPH_PAIR_BUFFER_SIZE entries (default 64); FIBERSPH_PAIR_BUFFER_SHARED
-// puts it in shared memory (entry k of thread t at k * blockDim + t: no bank conflicts whatever the
-// threads' fill levels, no local-memory traffic through the L1 the neighbours' data lives in; blocks
-// of at most kSharedBufferBlock threads); FIBERSPH_PREFETCH_CANDIDATES loads the next candidate
-// before the current one is tested.
 #ifndef FIBERSPH_PAIR_BUFFER_SIZE
-#define FIBERSPH_PAIR_BUFFER_SIZE 64
+#define FIBERSPH_PAIR_BUFFER_SIZE 32
 #endif
 constexpr int kPairBuffer = FIBERSPH_PAIR_BUFFER_SIZE;
-constexpr unsigned kSharedBufferBlock = 128;
-// FIBERSPH_PAIR_BUFFER_VEC keeps each entry's float distance with it (16 B, shared memory), so the flush
-// does not rebuild the pair (decode, row base, reload, distance: about 25 instructions a pair).
-#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_VEC)
-struct PairBuffer {
-  float4* p;
-  unsigned stride;
-  __device__ PairBuffer() {
-    __shared__ float4 s[kPairBuffer * kSharedBufferBlock];
-    p = s + threadIdx.x;
-    stride = blockDim.x;
-  }
-  FIBERSPH_INL void put(int k, unsigned j, const Vec3<float>& d) {
-    p[unsigned(k) * stride] = make_float4(d.x, d.y, d.z, __uint_as_float(j));
-  }
-  FIBERSPH_INL unsigned get(int k, Vec3<float>& d) const {
-    const float4 e = p[unsigned(k) * stride];
-    d = {e.x, e.y, e.z};
-    return __float_as_uint(e.w);
-  }
-};
-#elif defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_SHARED)
-struct PairBuffer {
-  unsigned* p;
-  unsigned stride;
-  __device__ PairBuffer() {
-    __shared__ unsigned s[kPairBuffer * kSharedBufferBlock];
-    p = s + threadIdx.x;
-    stride = blockDim.x;
-  }
-  FIBERSPH_INL unsigned& operator[](int k) { return p[unsigned(k) * stride]; }
-};
+#ifdef FIBERSPH_FLUSH_PER_PLANE
+constexpr bool kFlushPerRow = false;
 #else
-struct alignas(16) PairBuffer {  // aligned as the plain array was: the same device code as before
+constexpr bool kFlushPerRow = true;
+#endif
+
+struct alignas(16) PairBuffer {  // in local memory: indexed at run time
   unsigned b[kPairBuffer];
   FIBERSPH_INL PairBuffer() {}  // left uninitialised: every entry is written before it is read
   FIBERSPH_INL unsigned& operator[](int k) { return b[k]; }
 };
-#endif
 
 template <bool Buffered = kBufferPairs, class F>
 FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
@@ -203,13 +171,6 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const auto wrap_y = [&](int cy) { return cy < 0 ? cy + g.n[1] : (cy >= g.n[1] ? cy - g.n[1] : cy); };
   // base - cell_j is the x cell offset c_i - c_j of a neighbour in row dy of the current plane.
   const auto flush = [&]() {
-#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_VEC)
-    for (int k = 0; k < nbuf; ++k) {
-      Vec3<float> d;
-      const unsigned j = buf.get(k, d);
-      f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
-    }
-#else
     for (int k = 0; k < nbuf; ++k) {
       const unsigned j = buf[k] & kMaxNeighbourIndex;
       const int dy = int(buf[k] >> kRowShift) + lo[1];
@@ -217,7 +178,6 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       const Vec3<float> d = dist(pc[j], base, pi.y - float(dy) * sy);
       f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
     }
-#endif
     nbuf = 0;
   };
   // Candidates j in [b, e) of row dy, x offsets from base. Direct: handed over at once (a cell of
@@ -225,25 +185,12 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const auto scan = [&](unsigned b, unsigned e, unsigned base, int dy, bool direct) {
     const float oy = pi.y - float(dy) * sy;
     const unsigned tag = unsigned(dy - lo[1]) << kRowShift;
-#ifdef FIBERSPH_PREFETCH_CANDIDATES
-    CellPos next = b < e ? pc[b] : CellPos{};
-    for (unsigned j = b; j < e; ++j) {
-      const CellPos pj = next;
-      if (j + 1 < e) next = pc[j + 1];
-      const Vec3<float> d = dist(pj, base, oy);
-#else
     for (unsigned j = b; j < e; ++j) {
       const Vec3<float> d = dist(pc[j], base, oy);
-#endif
       const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
       if (r2 < support2 && j != i) {
         if (Buffered && !direct) {
-#if defined(__CUDA_ARCH__) && defined(FIBERSPH_PAIR_BUFFER_VEC)
-          buf.put(nbuf++, j, d);
-          (void)tag;
-#else
           buf[nbuf++] = j | tag;
-#endif
           if (nbuf == kPairBuffer) flush();
         } else {
           f(j, d, r2);  // no warp to keep together on the CPU: the same pairs in the same order, at once
@@ -277,6 +224,7 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
         const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
         if (a0 <= a1)
           scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row, dy, false);
+        if (kFlushPerRow) flush();
         continue;
       }
       flush();  // the row wraps: cell by cell, images one period away, in order after what is buffered

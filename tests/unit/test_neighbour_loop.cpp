@@ -1,6 +1,6 @@
 // The single-precision neighbour loop (cell-relative float positions) finds the same pairs at
 // the same distances as the double one, across periods, at grid edges and far from the origin;
-// its device form (pairs buffered per plane of cells) hands over the very same pairs in the same
+// its device form (pairs buffered per row of cells) hands over the very same pairs in the same
 // order as its host form.
 #include <gtest/gtest.h>
 
@@ -136,7 +136,7 @@ std::vector<Pair> pairs_of(const CellGrid& g, const Sorted& s, unsigned i, float
 }
 }  // namespace
 
-// Dense enough (about 300 neighbours, over 64 in a plane of cells) that the buffer fills mid-plane.
+// Dense enough (about 300 neighbours, more than kPairBuffer in a row of cells) that the buffer fills mid-row.
 TEST(NeighbourLoop, BufferedPairsAreTheHostsPairsInTheSameOrder) {
   const DomainBox open{{0, 0, 0}, {0.05, 0.04, 0.03}, {0, 0, 0}};
   const DomainBox periodic{{0, 0, 0}, {0.05, 0.04, 0.03}, {1, 1, 1}};
@@ -146,7 +146,7 @@ TEST(NeighbourLoop, BufferedPairsAreTheHostsPairsInTheSameOrder) {
       const double h = 0.005;
       const CellGrid g = make_cell_grid(d, h, dim, reach);
       const Sorted s = sort_into(g, random_in(d, n, dim, 23, 0.02));
-      std::size_t most = 0;
+      std::size_t most = 0, most_in_row = 0;
       for (unsigned i = 0; i < s.pos.size(); i += 7) {
         const auto a = pairs_of(g, s, i, float(4 * h * h), false), b = pairs_of(g, s, i, float(4 * h * h), true);
         ASSERT_EQ(a.size(), b.size()) << "particle " << i << " reach " << reach;
@@ -158,8 +158,11 @@ TEST(NeighbourLoop, BufferedPairsAreTheHostsPairsInTheSameOrder) {
           EXPECT_EQ(a[k].r2, b[k].r2);
         }
         most = std::max(most, a.size());
+        std::map<std::pair<int, int>, std::size_t> per_row;  // (y, z) cell of j: a row (the image's row across a period)
+        for (const Pair& p : a) most_in_row = std::max(most_in_row, ++per_row[{g.coord(s.pos[p.j].y, 1), g.coord(s.pos[p.j].z, 2)}]);
       }
-      EXPECT_GT(most, dim == 3 ? 200u : 60u) << "reach " << reach;  // the buffer filled and flushed mid-plane
+      EXPECT_GT(most, dim == 3 ? 200u : 60u) << "reach " << reach;
+      EXPECT_GT(most_in_row, std::size_t(kPairBuffer)) << "reach " << reach;  // the buffer filled and flushed mid-row
     }
 }
 
