@@ -25,18 +25,19 @@ for spec in old:10252e6 cut:af8cd85; do
   echo "$label ($commit): .devbin_$label"
 done
 # Variants that change more than flags: bench/patches/NAME.patch on this checkout's HEAD, in a
-# temporary worktree, as .devbin_NAME (kept once built, like the baselines).
+# temporary worktree, as .devbin_NAME (kept while HEAD is the commit it was built on, .devbin_NAME/head).
 patched=()
 for patch in bench/patches/*.patch; do
   [ -e "$patch" ] || continue
   label=$(basename "$patch" .patch)
   patched+=(".devbin_$label")
-  [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] || continue
+  head=$(git rev-parse HEAD)
+  [ "$force" = 1 ] || [ "$(cat ".devbin_$label/head" 2> /dev/null)" != "$head" ] || continue
   wt=/tmp/fsph_wt_$label
   git worktree remove -f "$wt" 2> /dev/null || rm -rf "$wt"
   git worktree add -f --detach "$wt" HEAD > /dev/null
   (root=$PWD && cd "$wt" && git apply "$root/$patch" && bench/prepare_device.sh > "/tmp/prepare_device_$label.log")
-  rm -rf ".devbin_$label" && cp -r "$wt/.devbin" ".devbin_$label"
+  rm -rf ".devbin_$label" && cp -r "$wt/.devbin" ".devbin_$label" && echo "$head" > ".devbin_$label/head"
   git worktree remove -f "$wt"
   echo "$label ($patch on $(git rev-parse --short HEAD)): .devbin_$label"
 done
