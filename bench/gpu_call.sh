@@ -16,7 +16,8 @@ nvidia-smi --query-gpu=name --format=csv,noheader | tee "$O/gpu.txt"
 [ "${EQ_SPECS-}" = none ] || (OUT=$O SPECS="${EQ_SPECS:-3:0.007 1.5:0.01}" TMAX=${EQ_TMAX:-30} LIMIT_S=${EQ_LIMIT_S:-300} \
   bench/slump_equilibrium_device.sh > "$O/eq.txt" 2>&1; echo "eq exit $? t=$SECONDS" >> "$O/eq.txt") &
 eq=$!  # EQ_SPECS=none: no piles
-CASES="${PARITY_CASES:-$(ls xml_cases/*_Def.xml)}" OUT=/tmp/gpu_call_pwall bench/plastic_wall_parity.sh > "$O/pwall.txt" 2>&1
+# The CPU runs of the parity on 8 threads: beside the piles' processes, 16 threads took one 2-D case 322 s instead of 5.
+OMP_NUM_THREADS=${PARITY_THREADS:-8} CASES="${PARITY_CASES:-$(ls xml_cases/*_Def.xml)}" OUT=/tmp/gpu_call_pwall bench/plastic_wall_parity.sh > "$O/pwall.txt" 2>&1
 echo "pwall exit $? t=$SECONDS" >> "$O/pwall.txt"
 echo "parity: $(grep -c ',PASS$' "$O/pwall.txt") pass, $(grep -c ',FAIL' "$O/pwall.txt") fail"; grep ',FAIL' "$O/pwall.txt" | head
 wait $eq
