@@ -13,9 +13,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
-from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
-
-KIND_FLUID = 2  # kKindFluid (src_common/particles/particle_view.h)
+from fibersph_snapshot import KIND_FLUID, list_snapshots, read_snapshot  # noqa: E402
 
 
 def region(x, y, z, dp):

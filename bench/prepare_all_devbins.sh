@@ -26,12 +26,11 @@ for spec in old:10252e6 cut:af8cd85; do
 done
 # Variants that change more than flags: bench/patches/NAME.patch on this checkout's HEAD, in a
 # temporary worktree, as .devbin_NAME (kept while HEAD is the commit it was built on, .devbin_NAME/head).
-patched=()
+patched=() head=$(git rev-parse HEAD)
 for patch in bench/patches/*.patch; do
   [ -e "$patch" ] || continue
   label=$(basename "$patch" .patch)
   patched+=(".devbin_$label")
-  head=$(git rev-parse HEAD)
   [ "$force" = 1 ] || [ "$(cat ".devbin_$label/head" 2> /dev/null)" != "$head" ] || continue
   wt=/tmp/fsph_wt_$label
   git worktree remove -f "$wt" 2> /dev/null || rm -rf "$wt"
@@ -39,7 +38,7 @@ for patch in bench/patches/*.patch; do
   (root=$PWD && cd "$wt" && git apply "$root/$patch" && bench/prepare_device.sh > "/tmp/prepare_device_$label.log")
   rm -rf ".devbin_$label" && cp -r "$wt/.devbin" ".devbin_$label" && echo "$head" > ".devbin_$label/head"
   git worktree remove -f "$wt"
-  echo "$label ($patch on $(git rev-parse --short HEAD)): .devbin_$label"
+  echo "$label ($patch on ${head:0:7}): .devbin_$label"
 done
 specs=() packed=()
 while IFS= read -r line; do

@@ -18,9 +18,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
-from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
-
-KIND_FLUID, G = 2, 9.81
+from fibersph_snapshot import KIND_FLUID, list_snapshots, read_snapshot  # noqa: E402
+from slump_relation import G  # noqa: E402
 HEADER = ("label,dp,particles,fluid,tau_y_pa,h0_over_L,stopped,t_end_s,ke_last_to_peak,rhoU2_over_tau_peak,steps,"
           "wall_s,cg_iter_per_step,L_left_m,L_right_m,L_m,L_filtered_m,L_rc_m,error_pct,h0_rc_m,h_centre_m,"
           "profile_rms,tau_eff_over_tau_y,vmax_end_mps,excluded")

@@ -20,9 +20,7 @@ import sys
 import slump_relation as relation
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
-from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
-
-KIND_FLUID = 2
+from fibersph_snapshot import KIND_FLUID, list_snapshots, read_snapshot  # noqa: E402
 
 RHO, TAU = 2300.0, 50.0  # xml_cases/slump3d_Def.xml's concrete, which the pile is drawn for
 OMEGA = 5.5e-3  # m^3, the Abrams cone's
@@ -75,10 +73,13 @@ def measure(run, measure_bin):
     rows = subprocess.run([measure_bin, "spread", run], check=True, capture_output=True, text=True).stdout.split()
     print(f"# dp {c['dp']}, {j['particles']['fluid']} fluid particles, Omega {omega * 1e3:.3f} L, "
           f"R_rc {r_rc:.4f} m, {j['steps']} steps, {j['step_seconds']:.0f} s; {j['status'][:60]}")
-    ke = [kinetic_energy(f, c["massfluid"]) for f in list_snapshots(run)]
+    rows = [r for r in rows if re.match(r"^[0-9.]", r)]
+    snaps = list_snapshots(run)
+    assert len(rows) == len(snaps), f"{len(rows)} spread rows for {len(snaps)} snapshots in {run}"
     print("t_s,radius_m,radius_min_m,radius_max_m,height_m,vs_relation_pct,kinetic_J,mean_speed_mm_s")
-    for row, (e, u) in zip([r for r in rows if re.match(r"^[0-9.]", r)], ke):
+    for row, snap in zip(rows, snaps):
         v = [float(x) for x in row.split(",")]
+        e, u = kinetic_energy(snap, c["massfluid"])
         print(f"{v[0]:.2f},{v[1]:.4f},{v[2]:.4f},{v[3]:.4f},{v[6]:.4f},{100 * (v[1] / r_rc - 1):+.2f},{e:.3e},{u:.3f}")
 
 

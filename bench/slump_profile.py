@@ -23,10 +23,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
-from fibersph_snapshot import list_snapshots, read_snapshot  # noqa: E402
+from fibersph_snapshot import KIND_FLUID, KIND_MOVING, list_snapshots, read_snapshot  # noqa: E402
 import slump_relation as relation  # noqa: E402
-
-KIND_MOVING, KIND_FLUID = 1, 2
 
 
 def profile(out, bin_dp=2.0, fit=(0.1, 0.8)):

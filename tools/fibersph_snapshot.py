@@ -10,6 +10,9 @@ import struct
 
 import numpy as np
 
+# The "kind" field's codes (ParticleKindCode, src_common/particles/particle_view.h).
+KIND_FIXED, KIND_MOVING, KIND_FLUID = 0, 1, 2
+
 _TYPES = {"f32": np.float32, "f64": np.float64, "u8": np.uint8, "u16": np.uint16, "u32": np.uint32}
 
 
