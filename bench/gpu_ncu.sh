@@ -17,8 +17,9 @@ for s in ${SETS:-SpeedOfLight Occupancy LaunchStats WarpStateStats MemoryWorkloa
 done
 for form in ${FORMS:-verlet_cubic symplectic_wendland}; do
   c=$(bench/form_case.sh "$form" "$W")
+  # The interaction runs in the generic for_each_kernel: match the functor in its demangled name.
   # Skip the first launches (start-up, first sort) and profile one interaction launch mid-run.
-  timeout "${NCU_LIMIT_S:-150}" "$NCU" --clock-control none -k regex:Interaction --launch-skip 10 --launch-count 1 $sections \
+  timeout "${NCU_LIMIT_S:-150}" "$NCU" --clock-control none --kernel-name-base demangled -k regex:InteractionBody --launch-skip 10 --launch-count 1 $sections \
     $BIN/fibersph "$c" "$W/run_$form" -gpu --precision single --dp "${DP:-0.0045}" --max-steps 20 --tout 1e9 --quiet \
     > "$OUT/ncu_$form.txt" 2>&1
   echo "$form: ncu exit status $?"

@@ -18,4 +18,4 @@ for round in $(seq "${ROUNDS:-2}"); do
     tail -n +2 "$o/timings.csv" | sed "s#^#$round,$label,$bin,$reach,#" >> "$csv"
   done
 done
-column -s, -t < "$csv" | cut -c1-140
+if command -v column >/dev/null; then column -s, -t < "$csv" | cut -c1-140; else cat "$csv"; fi  # the device has no column

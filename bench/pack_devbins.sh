@@ -11,6 +11,7 @@ for d in "$@"; do
   strip "$S/$(basename "$d")"/fibersph*
 done
 # Written aside and renamed: a device call made meanwhile carries the previous pack whole.
-tar czf .devpack.tgz.part -C "$S" $(for d in "$@"; do basename "$d"; done)
-mv .devpack.tgz.part .devpack.tgz
-ls -la .devpack.tgz
+P=${PACK:-.devpack.tgz}  # PACK=.devpack_NAME.tgz: a second pack beside the full one
+tar czf "$P.part" -C "$S" $(for d in "$@"; do basename "$d"; done)
+mv "$P.part" "$P"
+ls -la "$P"

@@ -33,7 +33,9 @@ unsigned block_setting() {
 const unsigned kBlock = block_setting();
 inline unsigned blocks_for(unsigned n) { return (n + kBlock - 1) / kBlock; }
 
-template <class F> __global__ void for_each_kernel(unsigned n, F body) {
+// Bounds for the largest block allowed (1024) cap a body at 64 registers: the interaction kernel's 72
+// left 7 blocks of 128 a SM, 64 leave 8 (H100: 4-5 % faster, same bits; bench/results/gpu_register_cap.md).
+template <class F> __global__ void __launch_bounds__(1024) for_each_kernel(unsigned n, F body) {
   const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) body(i);
 }
