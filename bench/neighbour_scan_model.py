@@ -7,6 +7,7 @@ particles sorted by cell as the engines sort them. For warps of 32 consecutive i
   with whole rows of 2 reach + 1 cells, and with rows cut to the support sphere's chord;
 - pairs: in-support pairs the warp runs the pair body for in lockstep when the buffer is handed over
   after every row, and after every plane of rows; and the mean a thread really has.
+- the same with the buffer handed over when a warp vote says some lane holds more than T (VOTES).
   python3 bench/neighbour_scan_model.py [warps]
 """
 import sys
@@ -14,6 +15,25 @@ import sys
 import numpy as np
 
 H, S = np.sqrt(3.0), 2 * np.sqrt(3.0)
+
+
+# Buffer of B entries handed over at a row's end only when some lane of the warp holds more than T
+# (a warp vote, so the lanes run the pair body together), and always at a plane's end; a lane that
+# fills mid-row hands its B over alone (counted as B pair bodies for the whole warp).
+VOTES = [(32, 8), (32, 12), (32, 16), (48, 16), (48, 24), (64, 32)]
+
+
+def voted_flush(rows, b, t):
+    nb, cost = np.zeros(len(rows[0]), int), 0
+    for ins in rows:
+        nb = nb + ins
+        over = nb // b
+        cost += b * int(over.sum())
+        nb = nb - b * over
+        if (nb > t).any():
+            cost += int(nb.max())
+            nb[:] = 0
+    return cost + int(nb.max())
 
 
 def model(reach, warps, n=36):
@@ -32,11 +52,12 @@ def model(reach, warps, n=36):
     def gap(d, r):
         return 0.0 if d == 0 else (d * cs - r if d > 0 else r - (d + 1) * cs)
 
-    tot = np.zeros(5)  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs
+    tot = np.zeros(5 + len(VOTES))  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs, VOTES
     for w in range(0, len(inner), 32):
         ws = inner[w: w + 32]
         for dz in range(-reach, reach + 1):
             plane = np.zeros(len(ws))
+            rows = []
             for dy in range(-reach, reach + 1):
                 full, cut, ins = [], [], []
                 for i in ws:
@@ -56,14 +77,17 @@ def model(reach, warps, n=36):
                     cut.append(start[ci[0] + hi + base + 1] - start[ci[0] + lo + base])
                 tot[:3] += [max(full), max(cut), max(ins)]
                 plane += ins
+                rows.append(np.array(ins))
                 tot[4] += np.mean(ins)
             tot[3] += plane.max()
+            tot[5:] += [voted_flush(rows, b, t) for b, t in VOTES]
     return tot / (len(inner) // 32)
 
 
 if __name__ == "__main__":
     warps = int(sys.argv[1]) if len(sys.argv) > 1 else 150
-    print("reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean")
+    votes = ",".join(f"pairs_vote_b{b}_t{t}" for b, t in VOTES)
+    print(f"reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean,{votes}")
     for reach in (2, 3):
         r = model(reach, warps)
         print(f"{reach},{2 / reach:.3f}," + ",".join(f"{x:.0f}" for x in r))
