@@ -10,6 +10,7 @@
 #include "cpu_engine.h"
 #include "gpu_entry.h"
 #include "solver/driver.h"
+#include "solver/resume.h"
 
 namespace {
 
@@ -24,6 +25,8 @@ const char* kUsage =
     "  --tout T             snapshot interval, overriding TimeOut\n"
     "  --max-steps N        stop after N steps\n"
     "  --quiet              no progress line\n"
+    "  --resume SNAPSHOT    go on from a snapshot of this case (OUTDIR/part_NNNN.fsph of an earlier run),\n"
+    "                       writing part_(NNNN+1)... to OUTDIR; give the same --dp, and --tmax to go further\n"
     "Output: OUTDIR/part_NNNN.fsph snapshots and OUTDIR/run.json; fibersph-vtk OUTDIR converts them.\n";
 
 [[noreturn]] void usage_error(const std::string& msg) {
@@ -45,7 +48,7 @@ double number_arg(int& i, int argc, char** argv, const std::string& opt, bool po
 
 int main(int argc, char** argv) {
   using namespace fsph;
-  std::string case_file, outdir, engine_cli, precision;
+  std::string case_file, outdir, engine_cli, precision, resume;
   RunOverrides ov;
   EngineOptions eo;
   bool quiet = false;
@@ -71,6 +74,10 @@ int main(int argc, char** argv) {
     else if (a == "--tout") ov.tout = number_arg(i, argc, argv, a);
     else if (a == "--max-steps") ov.max_steps = (long long)number_arg(i, argc, argv, a, false);
     else if (a == "--quiet") quiet = true;
+    else if (a == "--resume") {
+      if (i + 1 >= argc) usage_error("--resume needs a snapshot file");
+      resume = argv[++i];
+    }
     else if (!a.empty() && a[0] == '-') usage_error("unknown option '" + a + "'");
     else if (case_file.empty()) case_file = a;
     else if (outdir.empty()) outdir = a;
@@ -85,11 +92,17 @@ int main(int argc, char** argv) {
     if (precision.empty()) precision = engine == "gpu" ? "single" : "double";
     eo.double_precision = precision == "double";
     const GeneratedParticles g = generate_particles(c, ov.dp);
-    const SimSetup s = make_setup(c, g, ov);
+    SimSetup s = make_setup(c, g, ov);
     std::fprintf(stderr, "%s\n", describe(s).c_str());
+    ResumePoint rp;
+    if (!resume.empty()) {
+      rp = apply_resume(resume, s);
+      std::fprintf(stderr, "resuming from %s: t=%.6g s, step %llu, %zu particles\n", resume.c_str(), rp.time,
+                   (unsigned long long)rp.step, s.pos.size());
+    }
     std::unique_ptr<Engine> e = engine == "gpu" ? make_gpu_engine(s, eo) : make_cpu_engine(s, eo);
     std::fprintf(stderr, "engine %s on %s, %s precision\n", e->name().c_str(), e->device().c_str(), precision.c_str());
-    RunContext ctx{outdir, precision, eo.threads, quiet};
+    RunContext ctx{outdir, precision, eo.threads, quiet, resume.empty() ? nullptr : &rp};
     const RunOutcome r = run_simulation(s, *e, ctx);
     std::fprintf(stderr, "%s: %llu steps, t=%.6g s, %.1f s wall; results in %s\n", r.status.c_str(),
                  (unsigned long long)r.steps, r.time, r.wall_s, outdir.c_str());

@@ -110,6 +110,7 @@ template <class Real> class CpuEngine final : public Engine {
     return b / n;
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
+  double next_dt() const override { return stepper_.next_dt(); }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     return build_snapshot(t, step, pos_.size(), pos_.data(), velrho_.data(), mk_.data(), kind_.data(),
                           idp_.data(), excl_.data(), stepper_.params().eos, nn_ ? visc_.data() : nullptr,

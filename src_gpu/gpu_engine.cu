@@ -176,6 +176,7 @@ template <class Real> class GpuEngine final : public Engine {
     return b / double(std::max(1u, n_));
   }
   std::vector<ProfileEntry> profile() const override { return prof_.entries(); }
+  double next_dt() const override { return stepper_.next_dt(); }
   Snapshot snapshot(double t, std::uint64_t step) const override {
     const auto pos = pos_.download();
     const auto velrho = velrho_.download();

@@ -72,9 +72,20 @@ void track_viscosity(const Snapshot& sn, RunStats& st) {
     }
 }
 
+// The engine's counters, with the exclusions before the snapshot a run resumed from.
+EngineCounters run_counters(const Engine& e, const ResumePoint* rp) {
+  EngineCounters c = e.counters();
+  if (rp) {
+    c.excluded_domain += rp->excluded_domain;
+    c.excluded_rho += rp->excluded_rho;
+    c.excluded_nonfinite += rp->excluded_nonfinite;
+  }
+  return c;
+}
+
 void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, const RunStats& st,
                     const std::string& status) {
-  const EngineCounters c = e.counters();
+  const EngineCounters c = run_counters(e, ctx.resume);
   nlohmann::json j;
   j["format"] = "fibersph-run";
   j["version"] = 1;
@@ -201,6 +212,8 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
                         {"velocity_gradient_correction", s.params.velocity_gradient_correction != 0},
                         {"mks", mks}};
   }
+  if (ctx.resume)
+    j["resumed_from"] = {{"snapshot", ctx.resume->snapshot}, {"time", ctx.resume->time}, {"step", ctx.resume->step}};
   j["status"] = status;
   write_file_atomic(ctx.outdir + "/run.json", j.dump(2) + "\n");
 }
@@ -223,15 +236,33 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   RunStats st;
-  const std::size_t nfluid0 = s.count(kKindFluid);
+  const ResumePoint* rp = ctx.resume;
+  // A resumed run counts its exclusions against the fluid the run started with, those before the snapshot included.
+  const std::size_t nfluid0 = rp ? std::max(rp->fluid_initial, s.count(kKindFluid)) : s.count(kKindFluid);
+  const std::uint64_t step0 = rp ? rp->step : 0;
+  if (rp) {
+    st.t = rp->time;
+    st.snapshots = int(rp->next_number);
+    st.ke_peak = rp->ke_peak, st.ke_peak_t = rp->ke_peak_t;
+  }
   auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   auto save = [&](double t) {
     char name[64];
     std::snprintf(name, sizeof name, "/part_%04d.fsph", st.snapshots);
-    Snapshot sn = e.snapshot(t, st.steps);
+    Snapshot sn = e.snapshot(t, step0 + st.steps);
     track_viscosity(sn, st);
     st.sample_ke(t, e.fluid_kinetic_energy());
     st.ke_snapshots.emplace_back(t, st.ke_last);
+    // What --resume needs beyond the fields, written to round-trip.
+    sn.attributes["dp_m"] = num_text(s.dp, 17);
+    sn.attributes["dt_next"] = num_text(e.next_dt(), 17);
+    sn.attributes["ke_peak_j"] = num_text(st.ke_peak, 17);
+    sn.attributes["ke_peak_t"] = num_text(st.ke_peak_t, 17);
+    sn.attributes["fluid_initial"] = std::to_string(nfluid0);
+    const EngineCounters c = run_counters(e, rp);
+    sn.attributes["excluded_domain"] = std::to_string(c.excluded_domain);
+    sn.attributes["excluded_rho"] = std::to_string(c.excluded_rho);
+    sn.attributes["excluded_nonfinite"] = std::to_string(c.excluded_nonfinite);
     sn.attributes["case"] = s.case_name;
     sn.attributes["engine"] = e.name();
     sn.attributes["precision"] = ctx.precision;
@@ -246,10 +277,13 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
 
   std::string status = "completed";
   bool ok = true;
-  save(0.0);
-  double next_out = s.time_out;
-  double last_saved = 0.0, last_print = 0.0;
   const double eps = 1e-9 * s.time_max;
+  double next_out = s.time_out;
+  double last_saved = st.t, last_print = 0.0;
+  if (rp)  // the same additions as the run that wrote the snapshot: the same output times
+    while (next_out <= st.t + eps) next_out += s.time_out;
+  else
+    save(0.0);
   while (st.t < s.time_max - eps) {
     if (g_interrupted) { status = "interrupted by signal"; ok = false; break; }
     if (s.max_steps >= 0 && st.steps >= std::uint64_t(s.max_steps)) { status = "completed: reached --max-steps"; break; }
@@ -274,7 +308,7 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
     st.dt_max_seen = std::max(st.dt_max_seen, si.dt);
     // A fluid faster than sound is no longer weakly compressible: the run is unstable (e.g. a
     // time step beyond a stability limit), whatever its particles still look like.
-    if (st.steps % kSpeedCheckEvery == 0) {
+    if ((step0 + st.steps) % kSpeedCheckEvery == 0) {  // at the same steps after a resume
       const double vmax = e.max_fluid_speed();
       if (!(vmax <= s.c0)) {
         status = "diverged: the fastest fluid particle moves at " + std::to_string(vmax) +
@@ -298,7 +332,7 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
         break;
       }
     }
-    const EngineCounters c = e.counters();
+    const EngineCounters c = run_counters(e, rp);
     if (double(c.excluded()) > s.params.parts_out_max * double(nfluid0) || e.fluid_particles() == 0) {
       status = "diverged: " + excluded_text(c, nfluid0, st.t) + "; PartsOutMax=" + std::to_string(s.params.parts_out_max);
       ok = false;
@@ -321,7 +355,7 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
   // More than 1 % of the fluid excluded (where DualSPHysics warns, PartsOutWrn) is said in the
   // status whatever PartsOutMax allows: a column at cflnumber 1 without density diffusion lost 327
   // of 375 particles, unstable, and said only "completed".
-  if (const EngineCounters c = e.counters(); ok && double(c.excluded()) > 0.01 * double(nfluid0))
+  if (const EngineCounters c = run_counters(e, rp); ok && double(c.excluded()) > 0.01 * double(nfluid0))
     status += "; but " + excluded_text(c, nfluid0, st.t) + ": more than 1 % of the fluid";
   st.wall = wall();
   if (ok && st.t > last_saved + eps) save(st.t);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "solver/engine.h"
+#include "solver/resume.h"
 #include "solver/sim_setup.h"
 
 namespace fsph {
@@ -13,6 +14,7 @@ struct RunContext {
   std::string precision;  // "single" | "double"
   int threads = 0;
   bool quiet = false;
+  const ResumePoint* resume = nullptr;  // --resume: the run goes on from this snapshot (solver/resume.h)
 };
 
 struct RunOutcome {

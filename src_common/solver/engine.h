@@ -43,6 +43,9 @@ class Engine {
   virtual double max_fluid_speed() = 0;  // m/s, over the fluid particles kept
   virtual double fluid_kinetic_energy() = 0;  // J, over the fluid particles kept
   virtual double bytes_per_particle() const = 0;
+  // The dt the next Symplectic step starts from (computed by the last one): a snapshot keeps it for
+  // resuming bit for bit. Verlet picks each dt from its own step: then the case's DtIni.
+  virtual double next_dt() const = 0;
   // Time per loop body and phase (empty unless FIBERSPH_PROFILE is set).
   virtual std::vector<ProfileEntry> profile() const = 0;
 };

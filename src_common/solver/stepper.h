@@ -36,6 +36,7 @@ template <class Real, class Backend> class Stepper {
         imp_(implicit_settings(s.params)) {}
 
   bool symplectic() const { return s_.params.step_algorithm == 2; }
+  double next_dt() const { return dt_pre_; }
   // Positions wait for their periodic wrap until the next sort (SymplecticSorts 1): snapshots
   // wrap them on the way out. Null: they are wrapped already.
   const DomainBox* snapshot_wrap() const { return wrap_deferred() ? &s_.domain : nullptr; }
