@@ -6,7 +6,8 @@
 # TIMEOUT (seconds) bounds each run.
 #   ENGINE=gpu DPS="0.01 0.007" MS="100 1000" bench/slump_study.sh
 # EDIT (a sed expression) changes the case for a variant, TAG names it in the run folder, CONFIG
-# (default TAG) in the CSV's config column.
+# (default TAG) in the CSV's config column. RESUME (a snapshot in the run's folder): the run goes on
+# from it (fibersph --resume) instead of starting afresh.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
@@ -25,9 +26,9 @@ for m in ${MS:-1000}; do
   sed -e "s#<HBP_m value=\"1000\" />#<HBP_m value=\"$m\" />#" -e "${EDIT:-}" xml_cases/slump3d_Def.xml > "$W/slump_m${m}_Def.xml"
   for dp in ${DPS:-0.01}; do
     name="slump${TAG:+_$TAG}_${ENGINE}_${PRECISION}_dp${dp}_m${m}"
-    rm -rf "$W/$name"
+    [ -n "${RESUME:-}" ] || rm -rf "$W/$name"
     if ${TIMEOUT:+timeout "$TIMEOUT"} "$BIN/fibersph" "$W/slump_m${m}_Def.xml" "$W/$name" -"$ENGINE" --precision "$PRECISION" --dp "$dp" \
-         --threads "$THREADS" --quiet > "$W/$name.log" 2>&1; then
+         --threads "$THREADS" --quiet ${RESUME:+--resume "$RESUME"} > "$W/$name.log" 2>&1; then
       row=$(python3 bench/slump_spread.py "$W/$name" "$BIN/fibersph-measure" "$name") || { status=1; continue; }
       echo "$row"
       echo "$(date -u +%F),$machine,${CONFIG:-${TAG:-case}},$row" >> "$CSV"
