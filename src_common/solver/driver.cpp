@@ -213,7 +213,9 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
                         {"mks", mks}};
   }
   if (ctx.resume)
-    j["resumed_from"] = {{"snapshot", ctx.resume->snapshot}, {"time", ctx.resume->time}, {"step", ctx.resume->step}};
+    // steps, dt and kinetic_energy.at_snapshots are this run's; snapshots counts the whole run's files.
+    j["resumed_from"] = {{"snapshot", ctx.resume->snapshot}, {"time", ctx.resume->time}, {"step", ctx.resume->step},
+                         {"snapshots_before", ctx.resume->next_number}, {"fluid_initial", ctx.resume->fluid_initial}};
   j["status"] = status;
   write_file_atomic(ctx.outdir + "/run.json", j.dump(2) + "\n");
 }
@@ -347,7 +349,8 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
     if (!ctx.quiet && w - last_print >= 2.0) {
       last_print = w;
       const double rate = st.steps / w;
-      const double eta = st.t > 0 ? w * (s.time_max - st.t) / st.t : -1;
+      const double done = st.t - (rp ? rp->time : 0.0);  // simulated in this run
+      const double eta = done > 0 ? w * (s.time_max - st.t) / done : -1;
       std::fprintf(stderr, "  t=%.4f/%.4f s  step %llu  dt=%.3g s  %.1f steps/s  %lu particles  ETA %s\n", st.t,
                    s.time_max, (unsigned long long)st.steps, si.dt, rate, (unsigned long)nact, hms(eta).c_str());
     }

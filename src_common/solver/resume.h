@@ -1,7 +1,7 @@
 // Resuming a run from one of its snapshots (as DualSPHysics's -partbegin): the case is read and
 // generated as for a new run, then the snapshot's particles replace the generated state. Symplectic
 // runs continue bit for bit (the snapshot carries the next step's dt); a Verlet run restarts its
-// leapfrog with an Euler step, and a non-Newtonian run recomputes its viscosity in its first step.
+// leapfrog with an Euler step (SimSetup::resumed), an implicit one starts its solver from no guess.
 #pragma once
 #include <cstdint>
 #include <string>

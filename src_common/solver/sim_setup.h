@@ -67,6 +67,12 @@ struct SimSetup {
   std::vector<std::uint8_t> kind;
   std::vector<std::uint32_t> idp;
   std::vector<Sym3<double>> orient;  // runs with fibres: a per particle (zero where its mk has none)
+  // --resume (solver/resume.h): the steps done before, and the dt the next Symplectic step starts from.
+  struct Resumed {
+    bool on = false;
+    std::uint64_t step = 0;
+    double dt = 0;
+  } resumed;
   std::size_t count(std::uint8_t k) const;
 };
 

@@ -32,7 +32,7 @@ template <class Real, class Backend> class Stepper {
  public:
   Stepper(const SimSetup& s, Backend& b)
       : s_(s), b_(b), motion_(s.motions), p_(sph_params_from_setup<Real>(s)), max_nu_(max_kinematic_viscosity(s)),
-        dt_pre_(s.dt_ini), orient_(s.has_fibres()), implicit_(s.params.visco_implicit != 0),
+        dt_pre_(s.resumed.on && s.resumed.dt > 0 ? s.resumed.dt : s.dt_ini), euler_first_(s.resumed.on), orient_(s.has_fibres()), implicit_(s.params.visco_implicit != 0),
         imp_(implicit_settings(s.params)) {}
 
   bool symplectic() const { return s_.params.step_algorithm == 2; }
@@ -182,8 +182,16 @@ template <class Real, class Backend> class Stepper {
     rates(ma, mv);
     const StepInfo si = pick_dt(ma, mv);
     move_boundaries(t, si.dt);
-    const bool euler = ++verlet_count_ >= s_.params.verlet_steps;
-    if (euler) verlet_count_ = 0;
+    // A resumed run has no previous velocities: its first step is an Euler step, and later ones fall
+    // where the whole run's do (its step numbers that VerletSteps divides).
+    const bool euler = euler_first_ || ++verlet_count_ >= s_.params.verlet_steps;
+    if (euler_first_) {
+      euler_first_ = false;
+      const int vs = s_.params.verlet_steps;
+      verlet_count_ = vs > 0 ? int((s_.resumed.step + 1) % std::uint64_t(vs)) : 0;
+    } else if (euler) {
+      verlet_count_ = 0;
+    }
     const StateArrays<Real> a = b_.arrays();
     if (implicit_) {
       b_.for_each(a.n, ImplicitVerletKick<Real>{a, b_.krylov(), si.dt, euler});
@@ -322,6 +330,7 @@ template <class Real, class Backend> class Stepper {
   double dt_pre_;
   int last_limit_ = kDtCourant;
   int verlet_count_ = 0;
+  bool euler_first_;
   bool sorted_ = false;  // a sort has run (SymplecticSorts 1 keeps its cells)
   bool orient_;  // the case has fibres: integrate the orientation tensor
   bool implicit_;  // ViscoImplicit: backward-Euler viscous term

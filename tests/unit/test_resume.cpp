@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -135,8 +136,10 @@ TEST(Resume, ImplicitViscosityGoesOnWithinItsSolverTolerance) {
 
 TEST(Resume, VerletRestartsWithinTheLeapfrogsStepError) {
   // Verlet keeps the previous step's velocities, which a snapshot does not: the resumed run starts with
-  // an Euler step (as it does every VerletSteps steps anyway). Bound: the difference between the whole
-  // run and one whose Euler steps fall elsewhere (VerletSteps 40 against 41), the scheme's own error.
+  // an Euler step and keeps the whole run's Euler steps after it. Against the scheme's own error (the
+  // whole run against one whose Euler steps fall elsewhere, VerletSteps 40 against 41) it is one extra
+  // Euler step: 1e-6 m against 4.5e-4 m here; a leapfrog restarted from v_{n-1} = v_n, or Euler steps
+  // out of phase, move it to the scheme's size.
   const std::string base = replace_once(test::slurp(case_path("dambreak2d_koshizuka")), R"(<parameter key="StepAlgorithm" value="2")",
                                         R"(<parameter key="StepAlgorithm" value="1")");
   const Pair p(base, 0.04, 0.12, 0.02, 2);
@@ -162,7 +165,8 @@ TEST(Resume, VerletRestartsWithinTheLeapfrogsStepError) {
   EXPECT_NEAR(a.time, b.time, 1e-3);  // each at the first step past 0.12 s
   const double resumed = max_gap(a, b), scheme = max_gap(a, c);
   EXPECT_GT(scheme, 0.0);
-  EXPECT_LE(resumed, 2 * scheme) << "resumed " << resumed << " m against the scheme's " << scheme << " m";
+  EXPECT_LE(resumed, 0.02 * scheme) << "resumed " << resumed << " m against the scheme's " << scheme << " m";
+  std::printf("Verlet: resumed run %.3g m from the whole run's positions, VerletSteps 41 %.3g m\n", resumed, scheme);
   EXPECT_LT(resumed, 0.01 * 0.04);  // and a hundredth of dp
 }
 
@@ -186,6 +190,36 @@ TEST(Resume, RefusesAnotherCaseDpOrTime) {
   const std::string too_late = refusal(setup_of(xml, dir / "Dam_Def.xml", 0.04, 0.02, 0.02));
   EXPECT_NE(too_late.find("is not before TimeMax"), std::string::npos) << too_late;
   EXPECT_EQ(refusal(setup_of(xml, dir / "Dam_Def.xml", 0.04, 1, 0.02)), "accepted");
+  // Particles taken out of, or doubled in, a good snapshot.
+  const Snapshot good = read_snapshot(snap);
+  const auto edited = [&](const std::string& name, auto keep_or_double) {
+    Snapshot e = good;
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < good.np; ++i)
+      for (int c = keep_or_double(i, good.find("kind")->get(i)); c > 0; --c) rows.push_back(i);
+    e.np = rows.size();
+    for (auto& f : e.fields) {
+      const std::size_t w = field_type_size(f.type) * std::size_t(f.ncomp);
+      std::vector<std::uint8_t> d;
+      for (std::size_t i : rows) d.insert(d.end(), f.data.begin() + std::ptrdiff_t(i * w), f.data.begin() + std::ptrdiff_t((i + 1) * w));
+      f.data = d;
+    }
+    const std::string p = dir / ("out/part_00" + name + ".fsph");
+    write_snapshot(p, e);
+    SimSetup s = setup_of(xml, dir / "Dam_Def.xml", 0.04, 1, 0.02);
+    try {
+      apply_resume(p, s);
+    } catch (const RunError& x) {
+      return std::string(x.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string no_walls = edited("11", [](std::size_t, double kind) { return kind == kKindFluid ? 1 : 0; });
+  EXPECT_NE(no_walls.find("it holds 0 boundary particles, the case"), std::string::npos) << no_walls;
+  const std::string half = edited("12", [](std::size_t i, double kind) { return kind != kKindFluid || i % 2 ? 1 : 0; });
+  EXPECT_NE(half.find("fluid particles of the case but counts 0 excluded"), std::string::npos) << half;
+  const std::string twice = edited("13", [](std::size_t i, double) { return i == 5 ? 2 : 1; });
+  EXPECT_NE(twice.find("appears twice"), std::string::npos) << twice;
   // A truncated file: read_snapshot's error, with the path.
   const std::string cut = dir / "out/part_0009.fsph";
   {
