@@ -240,7 +240,7 @@ RunOutcome run_simulation(const SimSetup& s, Engine& e, const RunContext& ctx) {
   RunStats st;
   const ResumePoint* rp = ctx.resume;
   // A resumed run counts its exclusions against the fluid the run started with, those before the snapshot included.
-  const std::size_t nfluid0 = rp ? std::max(rp->fluid_initial, s.count(kKindFluid)) : s.count(kKindFluid);
+  const std::size_t nfluid0 = rp ? rp->fluid_initial : s.count(kKindFluid);
   const std::uint64_t step0 = rp ? rp->step : 0;
   if (rp) {
     st.t = rp->time;

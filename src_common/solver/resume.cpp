@@ -109,7 +109,7 @@ ResumePoint apply_resume(const std::string& path, SimSetup& s) {
   if (s.pos.size() - fluid != bound)
     refuse(path, "it holds " + std::to_string(s.pos.size() - fluid) + " boundary particles, the case " + std::to_string(bound));
   const std::uint64_t left = r.excluded_domain + r.excluded_rho + r.excluded_nonfinite;
-  if (fluid_generated - fluid != (nf0 >= 0 ? left : fluid_generated - fluid))
+  if (nf0 >= 0 && fluid_generated - fluid != left)  // older snapshots do not count what left
     refuse(path, "it lacks " + std::to_string(fluid_generated - fluid) + " fluid particles of the case but counts " +
                      std::to_string(left) + " excluded");
   if (orient && !has_orient) refuse(path, "it has no 'has_orient' field");
