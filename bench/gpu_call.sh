@@ -22,8 +22,8 @@ echo "pwall exit $? t=$SECONDS" >> "$O/pwall.txt"
 echo "parity: $(grep -c ',PASS$' "$O/pwall.txt") pass, $(grep -c ',FAIL' "$O/pwall.txt") fail"; grep ',FAIL' "$O/pwall.txt" | head
 wait $eq
 cat "$O/eq.txt"
-SPECS="${TIMING_SPECS:-new:.devbin:2 main:.devbin_old:2 new_r3:.devbin:3 row48:.devbin_row48:2 r56:.devbin_r56:2 irho:.devbin_irho:2}" \
-  SAME_BITS="${SAME_BITS-row48:.devbin_row48 r56:.devbin_r56 irho:.devbin_irho}" NCU=0 PARITY=0 COARSE=0 FINE=0 END=0 \
+SPECS="${TIMING_SPECS:-new:.devbin:2 main:.devbin_old:2 new_r3:.devbin:3 row48:.devbin_row48:2 r56:.devbin_r56:2}" \
+  SAME_BITS="${SAME_BITS-row48:.devbin_row48 r56:.devbin_r56}" NCU=0 PARITY=0 COARSE=0 FINE=0 END=0 \
   OUT=$O timeout $((LIM - ${SORT_S:-140} - 10 - SECONDS)) bash bench/gpu_pending.sh 2>&1 | tail -30
 echo "timings t=$SECONDS"
 L=$((LIM - 10 - SECONDS))

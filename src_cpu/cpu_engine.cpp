@@ -261,7 +261,8 @@ template <class Real> class CpuEngine final : public Engine {
   std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;
   std::vector<Vec3<Real>> velm1_, velpre_, ace_, tmp_vel_, gradc_;
-  std::vector<Real> rhom1_, rhopre_, press_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
+  std::vector<Real> rhom1_, rhopre_, arho_, viscdt_, tmp_real_, visc_, nu_, tau_, divr_;
+  std::vector<PressInv<Real>> press_;
   std::vector<std::uint8_t> kind_, excl_, tmp_u8_;
   std::vector<std::uint16_t> mk_, tmp_u16_;
   std::vector<std::uint32_t> idp_, tmp_u32_;

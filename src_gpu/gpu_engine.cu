@@ -398,7 +398,8 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<CellPos> pc_;  // single precision: rebuilt after every sort
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
   DeviceBuffer<Vec3<Real>> velm1_, velpre_, ace_, gradc_;
-  DeviceBuffer<Real> rhom1_, rhopre_, press_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
+  DeviceBuffer<Real> rhom1_, rhopre_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
+  DeviceBuffer<PressInv<Real>> press_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

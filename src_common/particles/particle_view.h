@@ -6,7 +6,7 @@
 // What a neighbour loop reads per neighbour is packed into as few aligned words as possible:
 // velocity and density share one VelRho (16 bytes in float), and in single precision the kind
 // rides in the top bits of the CellPos cell word, so a neighbour costs two 16-byte loads and the
-// stored pressure (computed once per particle per step, PressureBody) one scalar load.
+// stored pressure with 1/rho (computed once per particle per step, PressureBody) one 8-byte load.
 #pragma once
 #include <cstdint>
 
@@ -37,11 +37,17 @@ struct alignas(16) CellPos {
   FIBERSPH_INL std::uint8_t kind() const { return std::uint8_t(ck >> kCellBits); }
 };
 
+// Tait pressure and 1/rho of one particle, stored once per step: the pair body then divides by
+// rho_b no more (the same quotient, computed once per particle instead of once per pair).
+template <class Real> struct alignas(2 * sizeof(Real)) PressInv {
+  Real p, inv_rho;
+};
+
 template <class Real> struct ParticleView {
   unsigned n;
   const Vec3d* pos;
   const VelRho<Real>* velrho;
-  const Real* press;  // Tait pressure of rho, written once per step before the interaction
+  const PressInv<Real>* press;  // Tait pressure and 1/rho, written once per step before the interaction
   const std::uint8_t* kind;
   const std::uint16_t* mk;
   const Real* visc;  // apparent dynamic viscosity (non-Newtonian runs), else null

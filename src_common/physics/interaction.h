@@ -13,7 +13,7 @@
 //     psi_ab = rho_a - rho_b (Molteni-Colagrossi) or rho_a - rho_b - rho^H_ab (Fourtakas),
 //     rho^H_ab = rho0 ((1 + rho0 g.r_ab / B)^(1/gamma) - 1).
 // The neighbour's velocity and density are one VelRho load, its kind rides with its position,
-// its pressure (stored once per step by PressureBody) is one scalar load.
+// its pressure and 1/rho (stored once per step by PressureBody) are one 8-byte load.
 // Boundary particles (DBC) only integrate continuity, from fluid neighbours.
 // With Grad (runs with fibres) and a non-null grad, the same loop also sums the velocity
 // gradient of particle a (velocity_gradient.h).
@@ -41,7 +41,8 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
                                                         VelGradSums<Real>* grad = nullptr) {
   const VelRho<Real> qi = v.velrho[i];
   const Vec3<Real> vi = qi.vel;
-  const Real rhoi = qi.rho, pri = v.press[i], inv_rhoi = Real(1) / rhoi;
+  const PressInv<Real> ppi = v.press[i];
+  const Real rhoi = qi.rho, pri = ppi.p, inv_rhoi = ppi.inv_rho;
   const bool fluid_i = v.kind[i] == kKindFluid;
   Vec3<Real> ace{0, 0, 0};
   Real arho = 0, ddt = 0, viscdt = 0;
@@ -60,15 +61,16 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, qj.vel - vi, fac * dx, dx);
     }
     arho += mj * fac * dvdx;
-    // One division for 1/(r^2 + eta^2) and one for 1/rho_b, each used twice (divisions are the
-    // costliest arithmetic of the pair, in IEEE float on the GPU as on the CPU).
+    // One division for 1/(r^2 + eta^2), used twice; 1/rho_b is stored per particle (divisions are
+    // the costliest arithmetic of the pair, in IEEE float on the GPU as on the CPU).
     const Real inv_r2e = Real(1) / (r2 + p.eta2);
     const Real dot_rr2 = dvdx * inv_r2e;
     viscdt = fmax2(viscdt, fabsr(dot_rr2));  // times h once at the end: the same bits, h > 0
     if (!fluid_i) return;
-    const Real inv_rhoj = Real(1) / rhoj;
+    const PressInv<Real> ppj = v.press[j];
+    const Real inv_rhoj = ppj.inv_rho;
     // Pressure.
-    const Real prs = (pri + v.press[j]) * inv_rhoi * inv_rhoj;
+    const Real prs = (pri + ppj.p) * inv_rhoi * inv_rhoj;
     Real f = -mj * prs * fac;  // acceleration = f * r_ab
     // Viscosity.
     if constexpr (Visco == kViscoArtificial) {

@@ -14,7 +14,7 @@ template <class Real> struct StateArrays {
   unsigned n;
   Vec3d* pos;
   VelRho<Real>* velrho;  // velocity and density, one word
-  Real* press;           // Tait pressure of rho (PressureBody, once per step)
+  PressInv<Real>* press;  // Tait pressure of rho and 1/rho (PressureBody, once per step)
   std::uint8_t* kind;
   std::uint16_t* mk;
   std::uint32_t* idp;

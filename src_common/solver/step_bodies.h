@@ -41,7 +41,10 @@ template <class Real> struct CellKeepBody {
 template <class Real> struct PressureBody {
   StateArrays<Real> a;
   TaitEos<Real> eos;
-  FIBERSPH_INL void operator()(unsigned i) const { a.press[i] = eos.pressure(a.velrho[i].rho); }
+  FIBERSPH_INL void operator()(unsigned i) const {
+    const Real rho = a.velrho[i].rho;
+    a.press[i] = {eos.pressure(rho), Real(1) / rho};
+  }
 };
 
 // Grad (runs with fibres): also the velocity gradient of every fibre particle, into a.vgrad.

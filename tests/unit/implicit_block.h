@@ -53,7 +53,7 @@ struct ViscousBlock : ParticleBlock {
     dinv.assign(pos.size(), 0.0);
   }
   ParticleView<double> vview() const {
-    return {unsigned(pos.size()), pos.data(), velrho.data(), press.data(), kind.data(), mk.data(), visc.data(), nullptr};
+    return {unsigned(pos.size()), pos.data(), velrho.data(), pinv.data(), kind.data(), mk.data(), visc.data(), nullptr};
   }
   Neighbours<double, WendlandKernel<double>> nb() const { return {grid, &begin, &end, p, k}; }
 
@@ -63,7 +63,7 @@ struct ViscousBlock : ParticleBlock {
     a.n = unsigned(pos.size());
     a.pos = pos.data();
     a.velrho = velrho.data();
-    a.press = press.data();
+    a.press = pinv.data();
     a.kind = kind.data();
     a.mk = mk.data();
     a.visc = visc.data();

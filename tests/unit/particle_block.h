@@ -15,6 +15,7 @@ struct ParticleBlock {
   std::vector<Vec3<double>> vel;  // set by the caller, packed into velrho by fill_fluid / pack
   std::vector<double> rho, press;
   std::vector<VelRho<double>> velrho;  // what the physics reads
+  std::vector<PressInv<double>> pinv;  // press and 1/rho, as PressureBody stores them
   std::vector<std::uint8_t> kind;
   unsigned begin = 0, end = 0;  // the one cell holds every particle
   CellGrid grid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1};
@@ -27,13 +28,14 @@ struct ParticleBlock {
     end = unsigned(pos.size());
     pack();
   }
-  // velrho from vel and rho.
+  // velrho and pinv from vel, rho and press.
   void pack() {
     velrho.resize(pos.size());
-    for (std::size_t i = 0; i < pos.size(); ++i) velrho[i] = {vel[i], rho[i]};
+    pinv.resize(pos.size());
+    for (std::size_t i = 0; i < pos.size(); ++i) velrho[i] = {vel[i], rho[i]}, pinv[i] = {press[i], 1.0 / rho[i]};
   }
   ParticleView<double> view() const {
-    return {unsigned(pos.size()), pos.data(), velrho.data(), press.data(), kind.data(), nullptr, nullptr, nullptr};
+    return {unsigned(pos.size()), pos.data(), velrho.data(), pinv.data(), kind.data(), nullptr, nullptr, nullptr};
   }
 };
 

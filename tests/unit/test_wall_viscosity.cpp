@@ -12,7 +12,8 @@ using namespace fsph;
 TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
   const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
   const VelRho<double> vr[2] = {{{1, 0, 0}, 1000}, {{0, 0, 0}, 1010}};
-  const double press[2] = {0, 0}, visc[2] = {5.0, 0.0};
+  const PressInv<double> press[2] = {{0, 1}, {0, 1}};
+  const double visc[2] = {5.0, 0.0};
   const std::uint8_t kind[2] = {kKindFluid, kKindFixedBound};
   const std::uint16_t mk[2] = {0, 0};
   const ParticleView<double> v{2, pos, vr, press, kind, mk, visc, nullptr};
@@ -36,7 +37,7 @@ TEST(WallViscosity, BoundFactorScalesTheWholeFluidWallTerm) {
 TEST(WallViscosity, PlasticFactorScalesOnlyThePlasticPart) {
   const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
   const VelRho<double> vr[2] = {{{1, 0, 0}, 1000}, {{0, 0, 0}, 1010}};
-  const double press[2] = {0, 0};
+  const PressInv<double> press[2] = {{0, 1}, {0, 1}};
   const std::uint8_t kind[2] = {kKindFluid, kKindFixedBound};
   const std::uint16_t mk[2] = {3, 0};
   SphParams<double> p{};
@@ -69,7 +70,7 @@ TEST(WallViscosity, PlasticFactorScalesOnlyThePlasticPart) {
 TEST(WallViscosity, HarmonicPairViscosity) {
   const Vec3d pos[2] = {{0, 0, 0}, {0, 0, -0.01}};
   const VelRho<double> vr[2] = {{{1, 0, 0}, 1000}, {{0, 0, 0}, 1000}};
-  const double press[2] = {0, 0};
+  const PressInv<double> press[2] = {{0, 1}, {0, 1}};
   const std::uint8_t kind[2] = {kKindFluid, kKindFluid};
   const std::uint16_t mk[2] = {0, 0};
   SphParams<double> p{};
