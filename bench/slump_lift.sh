@@ -16,7 +16,7 @@ for dp in ${DPS:-0.02}; do
       lift=$(python3 -c "print(f'{0.36 / $v:g}')")
       # TimeMax: the lift plus REST s to come to rest; no stop test before the mould is clear.
       tmax=$(python3 -c "print(f'{0.05 + 0.36 / $v + ${REST:-6}:g}')")
-      edit="s|<lattice bound=\"1\" fluid=\"1\" />|<lattice bound=\"1\" fluid=\"2\" />|;s|<mvrect id=\"2\" duration=\"1.2\">|<mvrect id=\"2\" duration=\"$lift\">|;s|<vel x=\"0\" y=\"0\" z=\"0.3\" />|<vel x=\"0\" y=\"0\" z=\"$v\" />|;s|<parameter key=\"TimeMax\" value=\"6.0\"|<parameter key=\"TimeMax\" value=\"$tmax\"|;s|<parameter key=\"StopKineticAfter\" value=\"0.5\"|<parameter key=\"StopKineticAfter\" value=\"$lift\"|;s|<parameter key=\"ViscoBoundFactor\" value=\"1\"|<parameter key=\"ViscoBoundFactor\" value=\"$f\"|"
+      edit="s|<mvrect id=\"2\" duration=\"1.2\">|<mvrect id=\"2\" duration=\"$lift\">|;s|<vel x=\"0\" y=\"0\" z=\"0.3\" />|<vel x=\"0\" y=\"0\" z=\"$v\" />|;s|<parameter key=\"TimeMax\" value=\"12.0\"|<parameter key=\"TimeMax\" value=\"$tmax\"|;s|<parameter key=\"StopKineticAfter\" value=\"0.5\"|<parameter key=\"StopKineticAfter\" value=\"$lift\"|;s|<parameter key=\"ViscoBoundFactor\" value=\"1\"|<parameter key=\"ViscoBoundFactor\" value=\"$f\"|"
       probe=$(sed -e "$edit" xml_cases/slump3d_Def.xml)
       for want in "fluid=\"2\"" "duration=\"$lift\"" "z=\"$v\"" "value=\"$tmax\"" "\"StopKineticAfter\" value=\"$lift\"" "\"ViscoBoundFactor\" value=\"$f\""; do
         grep -qF "$want" <<< "$probe" || { echo "the case edit for $want did not match"; exit 1; }

@@ -168,7 +168,7 @@ template <class Real> class GpuEngine final : public Engine {
   double bytes_per_particle() const override {
     double b = pos_.bytes() + velrho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
                excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pc_.bytes() + velpre_.bytes() + rhopre_.bytes() +
-               ace_.bytes() + arho_.bytes() + viscdt_.bytes() + key_.bytes() + perm_.bytes() + cell_begin_.bytes() +
+               ace_.bytes() + arho_.bytes() + viscdt_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
                divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
                vgrad_.bytes() + orient_fix_.bytes() + kv_rhs_.bytes() + kv_r_.bytes() + kv_p_.bytes() + kv_q_.bytes() +
@@ -231,31 +231,33 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaMemcpy(&t, sum_d_.data(), sizeof t, cudaMemcpyDeviceToHost));
     return t;
   }
-  // Radix sort by cell key. The sort's inputs and CUB's temporary storage live in the scratch
-  // buffer that the gathers reuse afterwards, so sorting costs only the sorted keys and the
-  // permutation: this keeps the engine under 150 bytes per particle.
+  // Radix sort by cell key. The sort's inputs, the sorted keys (read only by the cell starts) and
+  // CUB's temporary storage live in the scratch buffer that the gathers reuse afterwards, so
+  // sorting costs only the permutation: this keeps the engine under 150 bytes per particle.
   void sort_cells() {
     double t0 = prof_start();
     const unsigned n = n_, nc = grid_.ncells();
-    key_.resize(n);
     perm_.resize(n);
+    unsigned* key = nullptr;
     FSPH_CUDA(cudaMemset(counts_d_.data(), 0, 4 * sizeof(unsigned long long)));
     if (n) {
       const int end_bit = end_bit_for(nc);
       const std::size_t words = align_up(std::size_t(n) * sizeof(unsigned));
       std::size_t bytes = 0;
-      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, key_.data(), key_.data(), perm_.data(), perm_.data(),
-                                                int(n), 0, end_bit));
-      reserve_scratch(2 * words + bytes, n);
+      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, static_cast<unsigned*>(nullptr),
+                                                static_cast<unsigned*>(nullptr), perm_.data(), perm_.data(), int(n), 0,
+                                                end_bit));
+      reserve_scratch(3 * words + bytes, n);
       unsigned* key_in = reinterpret_cast<unsigned*>(scratch_.data());
       unsigned* idx_in = reinterpret_cast<unsigned*>(scratch_.data() + words);
+      key = reinterpret_cast<unsigned*>(scratch_.data() + 2 * words);
       cell_keys_kernel<<<blocks_for(n), kBlock>>>(n, grid_, pos_.data(), excl_.data(), key_in, idx_in, counts_d_.data());
       FSPH_CUDA_LAUNCH();
-      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(scratch_.data() + 2 * words, bytes, key_in, key_.data(), idx_in,
-                                                perm_.data(), int(n), 0, end_bit));
+      FSPH_CUDA(cub::DeviceRadixSort::SortPairs(scratch_.data() + 3 * words, bytes, key_in, key, idx_in, perm_.data(),
+                                                int(n), 0, end_bit));
     }
     cell_begin_.resize(nc + 2);  // cell c spans [start[c], start[c + 1])
-    cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key_.data(), cell_begin_.data());
+    cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key, cell_begin_.data());
     FSPH_CUDA_LAUNCH();
     unsigned long long counts[4];
     FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
@@ -405,7 +407,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;
   DeviceBuffer<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_;
   DeviceBuffer<Mat3<Real>> vgrad_;
-  DeviceBuffer<unsigned> key_, perm_, cell_begin_;  // sorted cell keys, sort permutation, cell starts
+  DeviceBuffer<unsigned> perm_, cell_begin_;  // sort permutation, cell starts
   DeviceBuffer<unsigned long long> counts_d_;
   mutable DeviceBuffer<unsigned long long> pend_d_;
   DeviceBuffer<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_, kv_av_;  // implicit viscosity only

@@ -48,6 +48,9 @@ double front_position(const Snapshot& s, int axis, int min_neighbours, double ra
 // Spread of a fluid on a horizontal plate (z up), e.g. a slump flow. Radii are measured from
 // (cx, cy) (the fluid's centroid where NaN) to the outermost supported particle of each of
 // `sectors` equal angular sectors, plus dp/2 (the particle's own extent): the fluid's edge.
+// The layer's edge is where the fluid thins below one full layer of particles (by count per plate
+// area, in annuli): a few fingers or particles ahead of the rim, which decide a sector's outermost
+// particle at fine dp, do not move it, nor do particles clumped into columns.
 struct SpreadOptions {
   double cx, cy;
   int sectors, min_neighbours;
@@ -63,6 +66,8 @@ struct SpreadStats {
   // plate (0 without moving boundaries). A stoppage relation takes the volume without it.
   std::size_t on_mould = 0;
   std::vector<double> sector_radius;      // NaN for a sector without fluid
+  // The layer's edge: mean, min and max over the sectors; NaN where a sector holds no full layer.
+  double edge_radius = 0, edge_min = 0, edge_max = 0;
 };
 SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o);
 // Central differences of x over t, one-sided at the ends; NaN for a single point.

@@ -34,7 +34,8 @@ const char* const kUsage =
     "  does not count; nan when no particle qualifies. speed = central difference of front over t\n"
     "  (one-sided at the first and last snapshot; nan for a single snapshot).\n"
     "\n"
-    "spread: one row per snapshot, columns t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height,on_mould.\n"
+    "spread: one row per snapshot, columns t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height,on_mould,\n"
+    "  edge_radius,edge_min,edge_max.\n"
     "  For a fluid spreading on a horizontal plate (z up), e.g. a slump flow. The radius of each of\n"
     "  N equal angular sectors (--sectors, default 8) about (cx, cy) (default: the fluid's centroid)\n"
     "  is the horizontal distance to its outermost particle that has K fluid neighbours within\n"
@@ -42,7 +43,11 @@ const char* const kUsage =
     "  particles along x and y plus dp (the two diameters of a slump-flow test); height: their\n"
     "  extent along z plus dp. Where the case has a moving boundary (a mould), fluid level with its\n"
     "  lowest particle or above is in the mould or stuck to it: on_mould counts it, and the\n"
-    "  extents leave it out.\n"
+    "  extents leave it out. edge_radius, edge_min, edge_max: mean, min and max\n"
+    "  over the sectors of the layer's edge, where the fluid below the mould thins below one full layer\n"
+    "  (one particle per dp^2 of plate, counted in annuli 1.5 dp wide, linear between their mid radii).\n"
+    "  A few fingers or particles ahead of the rim, which set a sector's outermost particle at fine dp,\n"
+    "  do not move it, nor do particles clumped into columns.\n"
     "\n"
     "orient: one snapshot (nearest to --time, default the last), one row per band, columns\n"
     "  band,count,a_xx,a_yy,a_zz,a_xy,a_xz,a_yz,lambda_max_of_mean,mean_lambda_max,mean_a_xx,mean_a_yy\n"
@@ -145,13 +150,15 @@ int run_front(const Options& o) {
 
 int run_spread(const Options& o) {
   const auto files = snapshots_of(o.outdir);
-  std::string csv = "t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height,on_mould\n";
+  std::string csv =
+      "t,radius_mean,radius_min,radius_max,diameter_x,diameter_y,height,on_mould,edge_radius,edge_min,edge_max\n";
   for (const auto& file : files) {
     const Snapshot s = read_snapshot(file);
     const double dp = snapshot_dp(s, file, o.dp);
     const SpreadStats r = spread_stats(s, SpreadOptions{o.cx, o.cy, o.sectors, o.min_neighbours, 1.5 * dp, dp});
     csv += fmt(s.time) + "," + fmt(r.radius_mean) + "," + fmt(r.radius_min) + "," + fmt(r.radius_max) + "," +
-           fmt(r.diameter_x) + "," + fmt(r.diameter_y) + "," + fmt(r.height) + "," + std::to_string(r.on_mould) + "\n";
+           fmt(r.diameter_x) + "," + fmt(r.diameter_y) + "," + fmt(r.height) + "," + std::to_string(r.on_mould) + "," +
+           fmt(r.edge_radius) + "," + fmt(r.edge_min) + "," + fmt(r.edge_max) + "\n";
   }
   emit(o, csv, "spread of " + std::to_string(files.size()) + " snapshots");
   return 0;

@@ -1,10 +1,54 @@
 // Spread of a fluid on a plate (slump flow): radius per angular sector, diameters, height.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "fibersph_measure.h"
 #include "particles/particle_view.h"
 
 namespace fsph::tools {
+
+namespace {
+
+// The layer's edge per sector: fluid below the rim counted in annuli 1.5 dp wide; the edge is where
+// the count per plate area falls below one particle per dp^2 (one full layer, on either lattice),
+// linearly between the annuli's mid radii, from the outermost annulus at or above it.
+void layer_edge(const FluidCloud& f, double rim, const SpreadOptions& o, SpreadStats& r) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), pi = std::acos(-1.0), dr = 1.5 * o.dp;
+  const double width = 2 * pi / o.sectors;
+  std::vector<std::vector<double>> n(o.sectors);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f.pos(i)[2] >= rim) continue;
+    const double x = f.pos(i)[0] - r.cx, y = f.pos(i)[1] - r.cy;
+    auto& row = n[std::min(o.sectors - 1, int((std::atan2(y, x) + pi) / width))];
+    const std::size_t b = std::size_t(std::hypot(x, y) / dr);
+    if (row.size() <= b) row.resize(b + 1, 0.0);
+    row[b] += 1;
+  }
+  r.edge_radius = 0, r.edge_min = std::numeric_limits<double>::infinity(), r.edge_max = 0;
+  for (auto& row : n) {
+    for (std::size_t b = 0; b < row.size(); ++b)  // particles per dp^2 of the annulus' sector
+      row[b] *= o.dp * o.dp / (0.5 * width * dr * dr * double(2 * b + 1));
+    std::size_t last = row.size();
+    for (std::size_t b = row.size(); b-- > 0;)
+      if (row[b] >= 1) {
+        last = b;
+        break;
+      }
+    if (last == row.size()) {
+      r.edge_radius = r.edge_min = r.edge_max = nan;
+      return;
+    }
+    const double next = last + 1 < row.size() ? row[last + 1] : 0.0;
+    const double e = (double(last) + 0.5 + (row[last] - 1) / (row[last] - next)) * dr;
+    r.edge_radius += e / o.sectors, r.edge_min = std::min(r.edge_min, e), r.edge_max = std::max(r.edge_max, e);
+  }
+}
+
+}  // namespace
 
 SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
   if (o.sectors < 1) throw std::runtime_error("spread needs at least one sector");
@@ -20,6 +64,7 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
   for (std::size_t i = 0; i < f.size(); ++i) r.on_mould += f.pos(i)[2] >= rim;
   if (f.size() == 0) {
     r.radius_mean = r.radius_min = r.radius_max = r.diameter_x = r.diameter_y = r.height = nan;
+    r.edge_radius = r.edge_min = r.edge_max = nan;
     r.sector_radius.assign(o.sectors, nan);
     return r;
   }
@@ -61,6 +106,7 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
   };
   r.diameter_x = extent(0), r.diameter_y = extent(1);
   r.height = extent(2);
+  layer_edge(f, rim, o, r);
   return r;
 }
 

@@ -17,13 +17,16 @@
      coefh 0.75 (h = 1.3 dp instead of DualSPHysics' usual 1.73 dp): the final layer is only 3.7 cm
      thick, and with the wider kernel the spread at dp 0.02 came out 34 % short instead of 12 %
      (bench/results/slump_study.md).
+     The concrete starts on the body-centred lattice (lattice fluid="2"): started on the cubic one,
+     a viscous plug slides most easily along the lattice rows and the spread went four-fold (0.28-0.38 m
+     over the sectors at dp 0.015); the body-centred start stays round at every dp.
      The spread radius at rest is the test's result; Roussel & Coussot's thin-layer relation
      tau_y = 225 rho g Omega^2 / (128 pi^2 R^5) gives R = 0.30 m (spread diameter 0.60 m) for this
      volume, with a layer 3.6 cm thick at the centre (h0/R = 0.12: thin). -->
 <case app="FiberSPH">
     <casedef>
         <constantsdef>
-            <lattice bound="1" fluid="1" />
+            <lattice bound="1" fluid="2" comment="body-centred concrete: on the cubic lattice the spread went four-fold from dp 0.015, see the header" />
             <gravity x="0" y="0" z="-9.81" />
             <rhop0 value="2300" />
             <rhopgradient value="2" />
@@ -376,7 +379,7 @@
             <parameter key="ViscoBoundFactor" value="1" />
             <parameter key="DensityDT" value="2" />
             <parameter key="DensityDTvalue" value="0.1" />
-            <parameter key="TimeMax" value="6.0" comment="a cap: the run ends when the flow has stopped" />
+            <parameter key="TimeMax" value="12.0" comment="a cap: the run ends when the flow has stopped (7.25 s at dp 0.007)" />
             <parameter key="TimeOut" value="0.1" />
             <parameter key="StopKineticRatio" value="1e-6" comment="end when the kinetic energy is below 1e-6 of its peak" />
             <parameter key="StopKineticAfter" value="0.5" comment="not before the flow has left the mould (which clears the concrete by about 0.35 s)" />

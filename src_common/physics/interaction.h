@@ -56,7 +56,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     const Real mj = fluid_j ? p.massfluid : p.massbound;
     const Vec3<Real> dv = vi - qj.vel;
     const Real dvdx = dot(dv, dx);
-    const Real rhoj = qj.rho;
+    [[maybe_unused]] const Real rhoj = qj.rho;  // not every form reads it
     if constexpr (Grad) {
       if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, qj.vel - vi, fac * dx, dx);
     }

@@ -337,7 +337,8 @@ TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
   const auto rows = rows_of(r.out);
   ASSERT_EQ(rows.size(), 2u) << r.out;
   EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "radius_mean", "radius_min", "radius_max", "diameter_x",
-                                                "diameter_y", "height", "on_mould"}));
+                                                "diameter_y", "height", "on_mould", "edge_radius",
+                                                "edge_min", "edge_max"}));
   double mean = 0, lo = 1e9, hi = 0;
   for (double f : far) mean += (f + kDp / 2) / sectors, lo = std::min(lo, f + kDp / 2), hi = std::max(hi, f + kDp / 2);
   // The spray particle shifts the centroid by 0.5/N, which is below 1e-4 here; the radii move by less.
@@ -358,6 +359,46 @@ TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
   const Result k0 = run_tool("spread '" + dir.path.string() + "' --sectors 6 --cx 0.3 --cy -0.2 --min-neighbours 0", dir);
   ASSERT_EQ(k0.code, 0) << k0.err;
   EXPECT_NEAR(std::stod(rows_of(k0.out)[1][3]), std::hypot(0.5, 0.01) + kDp / 2, 1e-9);
+}
+
+// The layer's edge, three snapshots of a disc of radius R with two particles per dp^2 (columns at
+// cell centres about the origin), 4 sectors: (0) two layers; (1) the same with a two-layer finger
+// one column wide out to x = 0.395, which decides its sector's outermost particle but holds far
+// less than a full layer per annulus; (2) the same amount clumped, four layers on every other
+// column. The edge lies within half an annulus of R, by the disc's symmetry the same in every
+// sector, and neither the finger nor the clumping moves it by more than a tenth of a dp.
+TEST(MeasureSpread, LayerEdgeIgnoresFingersAndClumping) {
+  TempDir dir("fsph_measure");
+  const double R = 0.15;
+  for (int shot = 0; shot < 3; ++shot) {
+    Particles p;
+    for (int i = -30; i < 40; ++i)
+      for (int j = -30; j < 30; ++j) {
+        const double x = (i + 0.5) * kDp, y = (j + 0.5) * kDp;
+        p.add(x, y, -kDp, kKindFixedBound);
+        const bool in_disc = std::hypot(x, y) <= R, in_finger = shot == 1 && j == 0 && x > 0;
+        if (shot == 2 && in_disc) {
+          if (i % 2 == 0)
+            for (int k = 0; k < 4; ++k) p.add(x, y, k * kDp, kKindFluid);
+          continue;
+        }
+        if (in_disc || in_finger)
+          for (int k = 0; k < 2; ++k) p.add(x, y, k * kDp, kKindFluid);
+      }
+    p.write(dir / ("part_000" + std::to_string(shot) + ".fsph"), shot, false);
+  }
+  const Result r = run_tool("spread '" + dir.path.string() + "' --sectors 4 --cx 0 --cy 0", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = rows_of(r.out);
+  ASSERT_EQ(rows.size(), 4u) << r.out;
+  auto at = [&](int shot, int col) { return std::stod(rows.at(1 + shot).at(col)); };
+  EXPECT_NEAR(at(0, 8), R, 0.75 * kDp);
+  EXPECT_NEAR(at(0, 9), at(0, 10), 1e-9);  // every sector alike
+  EXPECT_NEAR(at(1, 8), at(0, 8), 0.1 * kDp);
+  EXPECT_NEAR(at(2, 8), at(0, 8), 0.1 * kDp);
+  const double tip = std::hypot(39.5 * kDp, 0.5 * kDp) + kDp / 2;
+  EXPECT_NEAR(at(1, 3), tip, 1e-9);                              // the finger is its sector's outermost particle
+  EXPECT_GT(at(1, 1) - at(0, 1), 0.9 * (tip - at(0, 3)) / 4);   // and moves the sector mean by a quarter of it
 }
 
 // A lifted mould ring (moving boundary) 10 dp above a one-layer disc, with fluid stuck level with
