@@ -66,7 +66,7 @@ struct SpreadStats {
   // plate (0 without moving boundaries). A stoppage relation takes the volume without it.
   std::size_t on_mould = 0;
   std::vector<double> sector_radius;      // NaN for a sector without fluid
-  // The layer's edge: mean, min and max over the sectors; NaN where a sector holds no full layer.
+  // The layer's edge: mean, min and max over the sectors; all three NaN if any sector holds no full layer.
   double edge_radius = 0, edge_min = 0, edge_max = 0;
 };
 SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o);

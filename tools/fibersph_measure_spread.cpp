@@ -21,8 +21,8 @@ void layer_edge(const FluidCloud& f, double rim, const SpreadOptions& o, SpreadS
   const double width = 2 * pi / o.sectors;
   std::vector<std::vector<double>> n(o.sectors);
   for (std::size_t i = 0; i < f.size(); ++i) {
-    if (f.pos(i)[2] >= rim) continue;
     const double x = f.pos(i)[0] - r.cx, y = f.pos(i)[1] - r.cy;
+    if (!(f.pos(i)[2] < rim) || !std::isfinite(x) || !std::isfinite(y)) continue;
     auto& row = n[std::min(o.sectors - 1, int((std::atan2(y, x) + pi) / width))];
     const std::size_t b = std::size_t(std::hypot(x, y) / dr);
     if (row.size() <= b) row.resize(b + 1, 0.0);

@@ -366,16 +366,26 @@ TEST(MeasureSpread, SectorRadiiExtentsAndHeightOfALayer) {
 // one column wide out to x = 0.395, which decides its sector's outermost particle but holds far
 // less than a full layer per annulus; (2) the same amount clumped, four layers on every other
 // column. The edge lies within half an annulus of R, by the disc's symmetry the same in every
-// sector, and neither the finger nor the clumping moves it by more than a tenth of a dp.
+// sector, and neither the finger nor the clumping moves it by more than a tenth of a dp. (3) A graded
+// pile: two layers out to r = 0.10, then 4/3 particles per dp^2 out to 0.155, then 2/3 out to 0.21:
+// the edge is where the count falls through one per dp^2, at 0.155 (the threshold, the annulus'
+// area and the interpolation each move it by more than the tolerance if wrong). Seen from a centre
+// outside the pile, a sector holds no fluid and the edge is nan.
 TEST(MeasureSpread, LayerEdgeIgnoresFingersAndClumping) {
   TempDir dir("fsph_measure");
   const double R = 0.15;
-  for (int shot = 0; shot < 3; ++shot) {
+  for (int shot = 0; shot < 4; ++shot) {
     Particles p;
     for (int i = -30; i < 40; ++i)
       for (int j = -30; j < 30; ++j) {
-        const double x = (i + 0.5) * kDp, y = (j + 0.5) * kDp;
+        const double x = (i + 0.5) * kDp, y = (j + 0.5) * kDp, rr = std::hypot(x, y);
         p.add(x, y, -kDp, kKindFixedBound);
+        if (shot == 3) {
+          const bool third = (i + j + 90) % 3 == 0;
+          const int layers = rr <= 0.10 ? 2 : rr <= 0.155 ? 1 + third : rr <= 0.21 ? !third : 0;
+          for (int k = 0; k < layers; ++k) p.add(x, y, k * kDp, kKindFluid);
+          continue;
+        }
         const bool in_disc = std::hypot(x, y) <= R, in_finger = shot == 1 && j == 0 && x > 0;
         if (shot == 2 && in_disc) {
           if (i % 2 == 0)
@@ -390,7 +400,7 @@ TEST(MeasureSpread, LayerEdgeIgnoresFingersAndClumping) {
   const Result r = run_tool("spread '" + dir.path.string() + "' --sectors 4 --cx 0 --cy 0", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = rows_of(r.out);
-  ASSERT_EQ(rows.size(), 4u) << r.out;
+  ASSERT_EQ(rows.size(), 5u) << r.out;
   auto at = [&](int shot, int col) { return std::stod(rows.at(1 + shot).at(col)); };
   EXPECT_NEAR(at(0, 8), R, 0.75 * kDp);
   EXPECT_NEAR(at(0, 9), at(0, 10), 1e-9);  // every sector alike
@@ -399,6 +409,12 @@ TEST(MeasureSpread, LayerEdgeIgnoresFingersAndClumping) {
   const double tip = std::hypot(39.5 * kDp, 0.5 * kDp) + kDp / 2;
   EXPECT_NEAR(at(1, 3), tip, 1e-9);                              // the finger is its sector's outermost particle
   EXPECT_GT(at(1, 1) - at(0, 1), 0.9 * (tip - at(0, 3)) / 4);   // and moves the sector mean by a quarter of it
+  EXPECT_LT(at(1, 9), at(1, 8));
+  EXPECT_LT(at(1, 8), at(1, 10));  // the finger's sector reaches a little further
+  EXPECT_NEAR(at(3, 8), 0.155, 0.4 * kDp);
+  const Result off = run_tool("spread '" + dir.path.string() + "' --sectors 4 --cx 0.25 --cy 0", dir);
+  ASSERT_EQ(off.code, 0) << off.err;
+  EXPECT_EQ(rows_of(off.out).at(1).at(8), "nan");
 }
 
 // A lifted mould ring (moving boundary) 10 dp above a one-layer disc, with fluid stuck level with

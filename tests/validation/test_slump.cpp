@@ -24,8 +24,15 @@ using namespace fsph;
 
 namespace {
 
+// The run's fluid count at its start: a resumed run's particles.fluid counts only what its snapshot
+// held, while excluded.total counts every exclusion since the start.
+std::size_t fluid_at_start(const nlohmann::json& j) {
+  return (j.contains("resumed_from") ? j.at("resumed_from").at("fluid_initial") : j.at("particles").at("fluid"))
+      .get<std::size_t>();
+}
+
 // A finished run of the case read back from OUTDIR: its setup rebuilt from the repository's case at
-// the run's dp, which has to give the run's particle mass (the same case).
+// the run's dp, which has to give the run's case name, particle mass, TimeMax and particle counts.
 test::ExtremeRun read_run(const std::string& src, const std::string& out) {
   test::ExtremeRun r;
   r.json = nlohmann::json::parse(test::read_text(out + "/run.json"));
@@ -33,8 +40,12 @@ test::ExtremeRun read_run(const std::string& src, const std::string& out) {
   ov.dp = r.json.at("constants").at("dp").get<double>();
   r.setup = test::setup_of(src, ov);
   const double m = r.json.at("constants").at("massfluid").get<double>();
-  if (std::fabs(m / r.setup.massfluid - 1) > 1e-12 || r.json.at("time_max").get<double>() != r.setup.time_max)
-    throw std::runtime_error(out + " is not a run of " + src + " (particle mass or TimeMax differ)");
+  const auto& n = r.json.at("particles");
+  if (r.json.at("case").get<std::string>() != r.setup.case_name || std::fabs(m / r.setup.massfluid - 1) > 1e-12 ||
+      r.json.at("time_max").get<double>() != r.setup.time_max || fluid_at_start(r.json) != r.setup.count(kKindFluid) ||
+      n.at("fixed_boundary").get<std::size_t>() != r.setup.count(kKindFixedBound) ||
+      n.at("moving_boundary").get<std::size_t>() != r.setup.count(kKindMovingBound))
+    throw std::runtime_error(out + " is not a run of " + src + " (case name, particle mass, TimeMax or counts differ)");
   r.outcome.status = r.json.at("status").get<std::string>();
   r.outcome.ok = r.outcome.status.rfind("completed", 0) == 0;
   r.outcome.steps = r.json.at("steps").get<std::uint64_t>();  // this run's, and those before a resume
@@ -61,7 +72,7 @@ TEST(Validation, SlumpFlowStopsNearRousselCoussotRadius) {
   EXPECT_LT(r.outcome.time, 0.9 * r.setup.time_max);
   const auto& ke = j.at("kinetic_energy");
   EXPECT_LT(ke.at("last_to_peak").get<double>(), 1e-6);
-  const std::size_t fluid = j.at("particles").at("fluid").get<std::size_t>();
+  const std::size_t fluid = fluid_at_start(j);
   const std::size_t lost = j.at("excluded").at("total").get<std::size_t>();
   EXPECT_LE(double(lost), 0.005 * double(fluid));
 
@@ -89,7 +100,7 @@ TEST(Validation, SlumpFlowStopsNearRousselCoussotRadius) {
   // The spread only grows once the flow has left the mould (no recoil): radius at 1 s <= at rest.
   const Snapshot* at1 = nullptr;
   for (const Snapshot& sn : r.snaps)
-    if (sn.time >= 1.0) {
+    if (sn.time >= 1.0 - 1e-6) {  // the output at 1 s may fall a round-off short of it
       at1 = &sn;
       break;
     }
