@@ -9,7 +9,7 @@
 // FIBERSPH_SLUMP_DP sets dp (default 0.02: about 8 minutes on one thread). At dp 0.02 the final
 // layer (3.6 cm) is under two particles thick and the edge comes out 19.5 % short, resolution-
 // limited: the bound there is 25 %; the 10 % is asserted for dp <= 0.0075 (+3.1 % at
-// 0.007). FIBERSPH_SLUMP_RUN=OUTDIR checks a run made elsewhere instead (the case at fine dp on the
+// 0.007, but the edge still grows linearly with refinement, towards about +15 %). FIBERSPH_SLUMP_RUN=OUTDIR checks a run made elsewhere instead (the case at fine dp on the
 // GPU: bench/slump_validation_device.sh), its dp from run.json.
 #include <gtest/gtest.h>
 
