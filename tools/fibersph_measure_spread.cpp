@@ -13,6 +13,12 @@ namespace fsph::tools {
 
 namespace {
 
+// The angular sector of (x, y) about the centre, of `sectors` equal ones from angle -pi.
+int sector_of(double x, double y, int sectors) {
+  const double pi = std::acos(-1.0);
+  return std::min(sectors - 1, int((std::atan2(y, x) + pi) / (2 * pi / sectors)));
+}
+
 // The layer's edge per sector: fluid below the rim counted in annuli 1.5 dp wide; the edge is where
 // the count per plate area falls below one particle per dp^2 (one full layer, on either lattice),
 // linearly between the annuli's mid radii, from the outermost annulus at or above it.
@@ -23,7 +29,7 @@ void layer_edge(const FluidCloud& f, double rim, const SpreadOptions& o, SpreadS
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double x = f.pos(i)[0] - r.cx, y = f.pos(i)[1] - r.cy;
     if (!(f.pos(i)[2] < rim) || !std::isfinite(x) || !std::isfinite(y)) continue;
-    auto& row = n[std::min(o.sectors - 1, int((std::atan2(y, x) + pi) / width))];
+    auto& row = n[sector_of(x, y, o.sectors)];
     const std::size_t b = std::size_t(std::hypot(x, y) / dr);
     if (row.size() <= b) row.resize(b + 1, 0.0);
     row[b] += 1;
@@ -73,7 +79,6 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
     for (std::size_t i = 0; i < f.size(); ++i) sx += f.pos(i)[0], sy += f.pos(i)[1];
     r.cx = sx / double(f.size()), r.cy = sy / double(f.size());
   }
-  const double pi = std::acos(-1.0), width = 2 * pi / o.sectors;
   const int k = o.min_neighbours;
   // One walk from the outermost particle in: each sector takes its first supported particle.
   std::vector<std::pair<double, std::uint32_t>> by_radius(f.size());
@@ -83,8 +88,7 @@ SpreadStats spread_stats(const Snapshot& s, const SpreadOptions& o) {
   r.sector_radius.assign(o.sectors, nan);
   int filled = 0;
   for (const auto& [rr, i] : by_radius) {
-    const double a = std::atan2(f.pos(i)[1] - r.cy, f.pos(i)[0] - r.cx) + pi;  // 0 .. 2 pi
-    const int sec = std::min(o.sectors - 1, int(a / width));
+    const int sec = sector_of(f.pos(i)[0] - r.cx, f.pos(i)[1] - r.cy, o.sectors);
     if (!std::isnan(r.sector_radius[sec]) || !f.supported(i, k)) continue;
     r.sector_radius[sec] = rr + 0.5 * o.dp;
     if (++filled == o.sectors) break;
