@@ -17,7 +17,6 @@ def centre_height(rho, tau, r):
 
 def plate_volume(j, on_mould=0):
     """Omega of a run (its run.json j): mass / rho0 of the fluid kept (any lattice), less on_mould particles.
-    A resumed run's particles.fluid is what its snapshot held; excluded.total counts from the start."""
+    particles.fluid and excluded.total both count from the run's start, a resumed run's too."""
     c = j["constants"]
-    fluid = j["resumed_from"]["fluid_initial"] if "resumed_from" in j else j["particles"]["fluid"]
-    return (fluid - j["excluded"]["total"] - on_mould) * c["massfluid"] / c["rho0"]
+    return (j["particles"]["fluid"] - j["excluded"]["total"] - on_mould) * c["massfluid"] / c["rho0"]

@@ -96,8 +96,11 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
   j["precision"] = ctx.precision;
   j["threads"] = ctx.threads;
   j["dimension"] = s.dim;
-  j["particles"] = {{"total", s.pos.size()},
-                    {"fluid", s.count(kKindFluid)},
+  // The whole run's start, a resumed one's too (its setup holds what the snapshot kept): excluded.total
+  // counts from there, so fluid - excluded.total is the fluid at the end.
+  const std::size_t fluid = s.count(kKindFluid), fluid0 = ctx.resume ? ctx.resume->fluid_initial : fluid;
+  j["particles"] = {{"total", s.pos.size() - fluid + fluid0},
+                    {"fluid", fluid0},
                     {"fixed_boundary", s.count(kKindFixedBound)},
                     {"moving_boundary", s.count(kKindMovingBound)},
                     {"active_at_end", e.active_particles()}};

@@ -98,6 +98,8 @@ void expect_same_files(const Pair& p, int from) {
   const auto ja = nlohmann::json::parse(test::slurp(p.whole + "/run.json"));
   const auto jb = nlohmann::json::parse(test::slurp(p.resumed + "/run.json"));
   EXPECT_EQ(jb.at("resumed_from").at("step").get<std::uint64_t>(), p.rp.step);
+  EXPECT_EQ(jb.at("particles"), ja.at("particles")) << "the counts are the whole run's, from its start to its end";
+  EXPECT_EQ(jb.at("excluded"), ja.at("excluded"));
   EXPECT_EQ(jb.at("kinetic_energy").at("peak_j").get<double>(), ja.at("kinetic_energy").at("peak_j").get<double>());
   EXPECT_EQ(jb.at("status").get<std::string>(), ja.at("status").get<std::string>());
 }

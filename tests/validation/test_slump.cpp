@@ -8,8 +8,8 @@
 // rim (bench/results/slump_study.md).
 // FIBERSPH_SLUMP_DP sets dp (default 0.02: about 8 minutes on one thread). At dp 0.02 the final
 // layer (3.6 cm) is under two particles thick and the edge comes out 19.5 % short, resolution-
-// limited: the bound there is 25 %; the 10 % is asserted for dp <= 0.0075 (+3.1 % at
-// 0.007, but the edge still grows linearly with refinement, towards about +15 %). FIBERSPH_SLUMP_RUN=OUTDIR checks a run made elsewhere instead (the case at fine dp on the
+// limited: the bound there is 25 %; the 10 % is asserted for dp <= 0.0075 (GPU runs: +3.1 % at
+// 0.007, +4.1 % at 0.005, converging to about +4.5 to +7 %). FIBERSPH_SLUMP_RUN=OUTDIR checks a run made elsewhere instead (the case at fine dp on the
 // GPU: bench/slump_validation_device.sh), its dp from run.json.
 #include <gtest/gtest.h>
 
@@ -24,13 +24,6 @@ using namespace fsph;
 
 namespace {
 
-// The run's fluid count at its start: a resumed run's particles.fluid counts only what its snapshot
-// held, while excluded.total counts every exclusion since the start.
-std::size_t fluid_at_start(const nlohmann::json& j) {
-  return (j.contains("resumed_from") ? j.at("resumed_from").at("fluid_initial") : j.at("particles").at("fluid"))
-      .get<std::size_t>();
-}
-
 // A finished run of the case read back from OUTDIR: its setup rebuilt from the repository's case at
 // the run's dp, which has to give the run's case name, particle mass, TimeMax and particle counts.
 test::ExtremeRun read_run(const std::string& src, const std::string& out) {
@@ -42,7 +35,7 @@ test::ExtremeRun read_run(const std::string& src, const std::string& out) {
   const double m = r.json.at("constants").at("massfluid").get<double>();
   const auto& n = r.json.at("particles");
   if (r.json.at("case").get<std::string>() != r.setup.case_name || std::fabs(m / r.setup.massfluid - 1) > 1e-12 ||
-      r.json.at("time_max").get<double>() != r.setup.time_max || fluid_at_start(r.json) != r.setup.count(kKindFluid) ||
+      r.json.at("time_max").get<double>() != r.setup.time_max || n.at("fluid").get<std::size_t>() != r.setup.count(kKindFluid) ||
       n.at("fixed_boundary").get<std::size_t>() != r.setup.count(kKindFixedBound) ||
       n.at("moving_boundary").get<std::size_t>() != r.setup.count(kKindMovingBound))
     throw std::runtime_error(out + " is not a run of " + src + " (case name, particle mass, TimeMax or counts differ)");
@@ -72,7 +65,7 @@ TEST(Validation, SlumpFlowStopsNearRousselCoussotRadius) {
   EXPECT_LT(r.outcome.time, 0.9 * r.setup.time_max);
   const auto& ke = j.at("kinetic_energy");
   EXPECT_LT(ke.at("last_to_peak").get<double>(), 1e-6);
-  const std::size_t fluid = fluid_at_start(j);
+  const std::size_t fluid = j.at("particles").at("fluid").get<std::size_t>();  // at the start, resumed or not
   const std::size_t lost = j.at("excluded").at("total").get<std::size_t>();
   EXPECT_LE(double(lost), 0.005 * double(fluid));
 
