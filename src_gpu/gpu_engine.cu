@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 
 #include "core/error.h"
 #include "device_buffer.cuh"
@@ -35,6 +36,15 @@ inline unsigned blocks_for(unsigned n) { return (n + kBlock - 1) / kBlock; }
 
 // Bounds for the largest block allowed (1024) cap a body at 64 registers: the interaction kernel's 72
 // left 7 blocks of 128 a SM, 64 leave 8 (H100: 4-5 % faster, same bits; bench/results/gpu_register_cap.md).
+// Cells of 2h/3 (reach 3) cut the interaction's time by 12 % against cells of h on an H100 (fewer
+// candidates outside the support), but each cell costs a 4-byte start: taken while the starts stay
+// within 24 bytes a particle (the 3-D dam break needs about 20), else cells of h.
+int gpu_cell_reach(const SimSetup& s) {
+  if (const int r = cell_reach_env()) return r;
+  const CellGrid g = make_cell_grid(s.domain, s.h, s.dim, 3);
+  return g.reach == 3 && double(g.ncells()) <= 6.0 * double(s.pos.size()) ? 3 : 2;
+}
+
 template <class F> __global__ void __launch_bounds__(1024) for_each_kernel(unsigned n, F body) {
   const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) body(i);
@@ -97,7 +107,7 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaGetDeviceProperties(&prop, o.gpu_id));
     device_ = std::string(prop.name) + ", " + std::to_string(prop.totalGlobalMem >> 20) + " MiB, sm_" +
               std::to_string(prop.major) + std::to_string(prop.minor);
-    grid_ = make_cell_grid(s.domain, s.h, s.dim);
+    grid_ = make_cell_grid(s.domain, s.h, s.dim, gpu_cell_reach(s));
     const std::size_t n = s.pos.size();
     std::vector<VelRho<Real>> velrho(n);
     std::vector<Vec3<Real>> vel(n);
@@ -165,10 +175,10 @@ template <class Real> class GpuEngine final : public Engine {
     c.excluded_nonfinite += pending_[kNotFinite];
     return c;
   }
+  int cell_reach() const override { return grid_.reach; }
   double bytes_per_particle() const override {
-    double b = pos_.bytes() + velrho_.bytes() + press_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() +
-               excl_.bytes() + velm1_.bytes() + rhom1_.bytes() + pc_.bytes() + velpre_.bytes() + rhopre_.bytes() +
-               ace_.bytes() + arho_.bytes() + viscdt_.bytes() + perm_.bytes() + cell_begin_.bytes() +
+    double b = pos_.bytes() + velrho_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() + excl_.bytes() +
+               velm1_.bytes() + rhom1_.bytes() + velpre_.bytes() + rhopre_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
                divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
                vgrad_.bytes() + orient_fix_.bytes() + kv_rhs_.bytes() + kv_r_.bytes() + kv_p_.bytes() + kv_q_.bytes() +
@@ -194,10 +204,10 @@ template <class Real> class GpuEngine final : public Engine {
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
-    return {n_, pos_.data(), velrho_.data(), press_.data(), kind_.data(), mk_.data(), idp_.data(),
-            excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), ace_.data(),
-            arho_.data(), viscdt_.data(), visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
-            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), pc_.data()};
+    return {n_, pos_.data(), velrho_.data(), press_, kind_.data(), mk_.data(), idp_.data(),
+            excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), ace_,
+            arho_, viscdt_, visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
+            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), pc_};
   }
   KrylovArrays<Real> krylov() {
     return {kv_rhs_.data(), kv_r_.data(),  kv_p_.data(),  kv_q_.data(), kv_dinv_.data(),
@@ -232,8 +242,8 @@ template <class Real> class GpuEngine final : public Engine {
     return t;
   }
   // Radix sort by cell key. The sort's inputs, the sorted keys (read only by the cell starts) and
-  // CUB's temporary storage live in the scratch buffer that the gathers reuse afterwards, so
-  // sorting costs only the permutation: this keeps the engine under 150 bytes per particle.
+  // CUB's temporary storage live in the scratch buffer that the gathers reuse afterwards, and the
+  // transients after them (place_transients), so sorting costs only the permutation.
   void sort_cells() {
     double t0 = prof_start();
     const unsigned n = n_, nc = grid_.ncells();
@@ -325,12 +335,34 @@ template <class Real> class GpuEngine final : public Engine {
     return r;
   }
   static std::size_t align_up(std::size_t b) { return (b + 255) / 256 * 256; }
-  // Scratch for n particles: at least `bytes`, and room for the largest gathered array.
+  // Scratch for n particles: at least `bytes`, room for the largest gathered array and for the transients.
   void reserve_scratch(std::size_t bytes, unsigned n) {
     const std::size_t elem =
         std::max({sizeof(Vec3d), sizeof(VelRho<Real>), fibres_ ? sizeof(Sym3<Real>) : std::size_t(0)});
-    const std::size_t need = std::max(bytes, elem * n);
+    const std::size_t need = std::max({bytes, elem * n, transient_bytes(n)});
     if (need > scratch_.size()) scratch_.reset(need);
+  }
+  // The transients: arrays written after every sort (the cell-relative positions) or in every
+  // interaction pass (pressures, rates) and dead at the next sort, which alone uses the scratch
+  // buffer otherwise. Sharing it saves 24 bytes a particle in single precision, 32 in double.
+  static constexpr bool kCellPos = sizeof(Real) == sizeof(float);
+  static std::size_t transient_bytes(unsigned n) {
+    return (kCellPos ? align_up(n * sizeof(CellPos)) : 0) + align_up(n * sizeof(PressInv<Real>)) +
+           align_up(n * sizeof(Vec3<Real>)) + 2 * align_up(n * sizeof(Real));
+  }
+  void place_transients(unsigned n) {
+    reserve_scratch(0, n);
+    std::uint8_t* p = scratch_.data();
+    const auto take = [&](auto*& a, bool used) {
+      using T = std::remove_reference_t<decltype(*a)>;
+      a = used ? reinterpret_cast<T*>(p) : nullptr;
+      if (used) p += align_up(n * sizeof(T));
+    };
+    take(pc_, kCellPos);  // double runs read the double positions
+    take(press_, true);
+    take(ace_, true);
+    take(arho_, true);
+    take(viscdt_, true);
   }
   // Sorted copy through the scratch buffer, written back in place (the array keeps its storage).
   template <class T> void gather(DeviceBuffer<T>& v, const unsigned* perm, unsigned n) {
@@ -357,12 +389,8 @@ template <class Real> class GpuEngine final : public Engine {
     for (int r = 0; r < 4; ++r) pending_[r] = r == 0 ? 0 : c[r];
     pending_valid_ = true;
   }
-  void resize_rates(std::size_t n) {
-    if (sizeof(Real) == sizeof(float)) pc_.resize(n);
-    press_.resize(n);
-    ace_.resize(n);
-    arho_.resize(n);
-    viscdt_.resize(n);
+  void resize_rates(unsigned n) {
+    place_transients(n);
     if (nn_) {  // recomputed by every interaction pass: resized, never gathered
       visc_.resize(n);
       nu_.resize(n);
@@ -397,11 +425,13 @@ template <class Real> class GpuEngine final : public Engine {
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
   DeviceBuffer<Vec3d> pos_;
-  DeviceBuffer<CellPos> pc_;  // single precision: rebuilt after every sort
+  CellPos* pc_ = nullptr;  // transients, in the scratch buffer (place_transients)
+  PressInv<Real>* press_ = nullptr;
+  Vec3<Real>* ace_ = nullptr;
+  Real *arho_ = nullptr, *viscdt_ = nullptr;
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
-  DeviceBuffer<Vec3<Real>> velm1_, velpre_, ace_, gradc_;
-  DeviceBuffer<Real> rhom1_, rhopre_, arho_, viscdt_, max_d_, visc_, nu_, tau_, divr_;
-  DeviceBuffer<PressInv<Real>> press_;
+  DeviceBuffer<Vec3<Real>> velm1_, velpre_, gradc_;
+  DeviceBuffer<Real> rhom1_, rhopre_, max_d_, visc_, nu_, tau_, divr_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

@@ -11,19 +11,27 @@
 
 namespace fsph {
 
-// Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1, 2 or 3, a benchmark knob),
-// default 2 (cells of h): 30 % faster on the GPU, 13 % on the CPU (bench/results). A periodic
-// axis too short for 2 reach + 1 cells falls back to reach 1.
-inline int cell_reach_setting() {
+// Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1, 2 or 3, a benchmark knob; 0
+// when unset), else the engine's default: 2 (cells of h) on the CPU, 13 % faster than 1; the GPU
+// engine picks 2 or 3 by the cells' memory (gpu_engine.cu). A periodic axis too short for
+// 2 reach + 1 cells, or a domain of more than kMaxCells cells, takes the next smaller reach.
+inline int cell_reach_env() {
   const char* v = std::getenv("FIBERSPH_CELL_REACH");
-  if (v && (std::string(v) == "1" || std::string(v) == "3")) return v[0] - '0';
-  return 2;
+  return v && (std::string(v) == "1" || std::string(v) == "2" || std::string(v) == "3") ? v[0] - '0' : 0;
+}
+inline int cell_reach_setting() {
+  const int r = cell_reach_env();
+  return r ? r : 2;
 }
 
 inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach = cell_reach_setting()) {
-  for (int a = 0; a < 3 && reach > 1; ++a)
-    if (d.periodic[a] && !(dim == 2 && a == 1) && std::floor((d.max[a] - d.min[a]) * reach / (2 * h)) < 2 * reach + 1)
-      reach = 1;
+  const auto fits = [&](int r) {
+    for (int a = 0; a < 3; ++a)
+      if (d.periodic[a] && !(dim == 2 && a == 1) && std::floor((d.max[a] - d.min[a]) * r / (2 * h)) < 2 * r + 1)
+        return false;
+    return true;
+  };
+  while (reach > 1 && !fits(reach)) --reach;
   CellGrid g{};
   g.reach = reach;
   const double cell = 2 * h / reach;
@@ -48,6 +56,7 @@ inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach 
     g.inv_size[a] = d.periodic[a] ? g.n[a] / L : 1.0 / cell;
   }
   // Cell indices share their word with the particle kind (CellPos): at most 2^30 cells.
+  if (double(g.n[0]) * g.n[1] * g.n[2] > kMaxCells && reach > 1) return make_cell_grid(d, h, dim, reach - 1);
   if (double(g.n[0]) * g.n[1] * g.n[2] > kMaxCells)
     throw std::runtime_error("the simulation domain needs more than 2^30 (1.07e9) cells of " + std::to_string(cell) +
                              " m; shrink the domain (pointmin/pointmax) or raise dp");

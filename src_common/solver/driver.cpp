@@ -114,6 +114,7 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
   j["step_seconds"] = st.step_wall;  // wall time in time steps, without start-up and snapshot output
   j["ns_per_particle_step"] = st.particle_steps ? st.step_wall * 1e9 / double(st.particle_steps) : 0.0;
   j["bytes_per_particle"] = e.bytes_per_particle();
+  j["cell_reach"] = e.cell_reach();
   j["snapshots"] = st.snapshots;
   const std::vector<ProfileEntry> prof = e.profile();
   if (!prof.empty()) {

@@ -43,6 +43,7 @@ class Engine {
   virtual double max_fluid_speed() = 0;  // m/s, over the fluid particles kept
   virtual double fluid_kinetic_energy() = 0;  // J, over the fluid particles kept
   virtual double bytes_per_particle() const = 0;
+  virtual int cell_reach() const = 0;  // cells scanned on each side (cells of 2h / reach)
   // The dt the next Symplectic step starts from (computed by the last one): a snapshot keeps it for
   // resuming bit for bit. Verlet picks each dt from its own step: then the case's DtIni.
   virtual double next_dt() const = 0;

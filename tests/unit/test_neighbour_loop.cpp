@@ -175,7 +175,12 @@ TEST(NeighbourLoop, KindRidesInTheCellWord) {
       EXPECT_EQ(c.cell(), g.cell_of(p));
       EXPECT_EQ(c.kind(), k);
     }
-  // Cell indices must stay below the kind bits: a grid of more than 2^30 cells is refused.
+  // Cell indices must stay below the kind bits: a grid of more than 2^30 cells takes a smaller reach
+  // (1.1e9 cells of h, 1.4e8 of 2h here), and one too large at reach 1 is refused.
   const DomainBox big{{0, 0, 0}, {11, 10, 10}, {0, 0, 0}};
-  EXPECT_THROW(make_cell_grid(big, 0.01, 3, 2), std::runtime_error);
+  EXPECT_EQ(make_cell_grid(big, 0.01, 3, 2).reach, 1);
+  EXPECT_EQ(make_cell_grid(big, 0.01, 3, 3).reach, 1);
+  EXPECT_EQ(make_cell_grid(big, 0.015, 3, 3).reach, 2);  // 1.1e9 cells of 2h/3, 3.3e8 of h
+  const DomainBox huge{{0, 0, 0}, {22, 20, 20}, {0, 0, 0}};
+  EXPECT_THROW(make_cell_grid(huge, 0.01, 3, 2), std::runtime_error);
 }

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# On the device machine, for a change to the GPU engine, in one call: the CPU/GPU parity of every
+# case of xml_cases/ and of the explicit plastic-wall dam break (bench/plastic_wall_parity.sh) for
+# each FIBERSPH_CELL_REACH of REACHES ("default": the engines' own choice), then the 3-D dam break
+# timings of SPECS (label:bin_dir:reach, bench/gpu_time_builds.sh) at TIME_DPS. A short table at the end.
+#   REACHES="default" SPECS="old:.devbin_old:2 new:.devbin:2 new_r3:.devbin:3" bench/gpu_change_check.sh
+#   (carry .devbin and every bin_dir of SPECS)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+export LD_LIBRARY_PATH=$PWD/.devbin/lib
+O=${OUT:-/tmp/fsph_out} && mkdir -p "$O"
+nvidia-smi --query-gpu=name --format=csv,noheader | tee "$O/gpu.txt"
+for r in ${REACHES-default}; do
+  env=() && [ "$r" = default ] || env=(FIBERSPH_CELL_REACH="$r")
+  env "${env[@]}" OMP_NUM_THREADS="${PARITY_THREADS:-16}" CASES="$(ls xml_cases/*_Def.xml)" OUT="/tmp/fsph_parity_$r" \
+    bench/plastic_wall_parity.sh > "$O/parity_reach_$r.txt" 2>&1
+  echo "reach $r: parity $(grep -c ',PASS$' "$O/parity_reach_$r.txt") pass, $(grep -c ',FAIL' "$O/parity_reach_$r.txt") fail (t=$SECONDS s)"
+  grep ',FAIL' "$O/parity_reach_$r.txt" | head
+  cp "/tmp/fsph_parity_$r/parity.csv" "$O/parity_reach_$r.csv" 2> /dev/null
+done
+# the reach each engine took by default, from the parity runs' run.json
+grep -h '"cell_reach"' /tmp/fsph_work/*/gpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/gpu default /'
+grep -h '"cell_reach"' /tmp/fsph_work/*/cpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/cpu default /'
+[ -z "${SPECS-}" ] || OUT=$O ROUNDS="${ROUNDS:-1}" TIME_DPS="${TIME_DPS:-0.0045 0.00283}" bench/gpu_time_builds.sh | tail -20
+echo "t=$SECONDS s"
