@@ -36,15 +36,6 @@ inline unsigned blocks_for(unsigned n) { return (n + kBlock - 1) / kBlock; }
 
 // Bounds for the largest block allowed (1024) cap a body at 64 registers: the interaction kernel's 72
 // left 7 blocks of 128 a SM, 64 leave 8 (H100: 4-5 % faster, same bits; bench/results/gpu_register_cap.md).
-// Cells of 2h/3 (reach 3) cut the interaction's time by 12 % against cells of h on an H100 (fewer
-// candidates outside the support), but each cell costs a 4-byte start: taken while the starts stay
-// within 24 bytes a particle (the 3-D dam break needs about 20), else cells of h.
-int gpu_cell_reach(const SimSetup& s) {
-  if (const int r = cell_reach_env()) return r;
-  const CellGrid g = make_cell_grid(s.domain, s.h, s.dim, 3);
-  return g.reach == 3 && double(g.ncells()) <= 6.0 * double(s.pos.size()) ? 3 : 2;
-}
-
 template <class F> __global__ void __launch_bounds__(1024) for_each_kernel(unsigned n, F body) {
   const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) body(i);
@@ -107,7 +98,7 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaGetDeviceProperties(&prop, o.gpu_id));
     device_ = std::string(prop.name) + ", " + std::to_string(prop.totalGlobalMem >> 20) + " MiB, sm_" +
               std::to_string(prop.major) + std::to_string(prop.minor);
-    grid_ = make_cell_grid(s.domain, s.h, s.dim, gpu_cell_reach(s));
+    grid_ = make_cell_grid(s.domain, s.h, s.dim, gpu_cell_reach(s.domain, s.h, s.dim, s.pos.size()));
     const std::size_t n = s.pos.size();
     std::vector<VelRho<Real>> velrho(n);
     std::vector<Vec3<Real>> vel(n);

@@ -32,7 +32,7 @@ struct CellGrid {
   FIBERSPH_INL int span(int a) const { return n[a] == 1 ? 0 : reach; }  // cells scanned each side
   FIBERSPH_INL double cell_size(int a) const { return inv_size[a] > 0 ? 1.0 / inv_size[a] : 0.0; }
   // p relative to the origin of its cell (clamped to the grid like coord()), the cell and the
-  // particle's kind (ncells() <= kMaxCells: make_cell_grid refuses larger grids).
+  // particle's kind (ncells() <= kMaxCells: make_cell_grid takes a smaller reach or refuses).
   FIBERSPH_INL CellPos cell_pos(const Vec3d& p, std::uint8_t kind = 0) const {
     const int c[3] = {coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)};
     return cell_pos_at(p, c, kind);

@@ -2,6 +2,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -13,11 +14,15 @@ namespace fsph {
 
 // Cells scanned on each side of a particle: FIBERSPH_CELL_REACH (1, 2 or 3, a benchmark knob; 0
 // when unset), else the engine's default: 2 (cells of h) on the CPU, 13 % faster than 1; the GPU
-// engine picks 2 or 3 by the cells' memory (gpu_engine.cu). A periodic axis too short for
+// engine picks 2 or 3 by the cells' memory (gpu_cell_reach). A periodic axis too short for
 // 2 reach + 1 cells, or a domain of more than kMaxCells cells, takes the next smaller reach.
 inline int cell_reach_env() {
   const char* v = std::getenv("FIBERSPH_CELL_REACH");
-  return v && (std::string(v) == "1" || std::string(v) == "2" || std::string(v) == "3") ? v[0] - '0' : 0;
+  if (!v || !*v) return 0;
+  const std::string s(v);
+  if (s != "1" && s != "2" && s != "3")
+    throw std::runtime_error("FIBERSPH_CELL_REACH is '" + s + "'; allowed: 1, 2 or 3 (cells of 2h, h or 2h/3), or unset");
+  return s[0] - '0';
 }
 inline int cell_reach_setting() {
   const int r = cell_reach_env();
@@ -25,9 +30,9 @@ inline int cell_reach_setting() {
 }
 
 inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach = cell_reach_setting()) {
-  const auto fits = [&](int r) {
+  const auto fits = [&](int r) {  // the periodic cell count below, at reach r
     for (int a = 0; a < 3; ++a)
-      if (d.periodic[a] && !(dim == 2 && a == 1) && std::floor((d.max[a] - d.min[a]) * r / (2 * h)) < 2 * r + 1)
+      if (d.periodic[a] && !(dim == 2 && a == 1) && std::floor((d.max[a] - d.min[a]) / (2 * h / r)) < 2 * r + 1)
         return false;
     return true;
   };
@@ -61,6 +66,21 @@ inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach 
     throw std::runtime_error("the simulation domain needs more than 2^30 (1.07e9) cells of " + std::to_string(cell) +
                              " m; shrink the domain (pointmin/pointmax) or raise dp");
   return g;
+}
+
+// The GPU engine's reach. Cells of 2h/3 cut the interaction's time by 12 % against cells of h on an
+// H100 (fewer candidates outside the support), but each cell costs a 4-byte start: taken while the
+// starts stay within 24 bytes a particle (the 3-D dam break needs about 20), else cells of h, unless
+// only cells of 2h/3 fit a short periodic axis.
+inline int gpu_cell_reach(const DomainBox& d, double h, int dim, std::size_t particles) {
+  if (const int r = cell_reach_env()) return r;
+  const CellGrid g = make_cell_grid(d, h, dim, 3);  // throws only where every reach would
+  if (g.reach != 3 || double(g.ncells()) <= 6.0 * double(particles)) return g.reach;
+  try {
+    return make_cell_grid(d, h, dim, 2).reach;
+  } catch (const std::runtime_error&) {
+    return 3;
+  }
 }
 
 }  // namespace fsph

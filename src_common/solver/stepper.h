@@ -1,7 +1,10 @@
 // One time step (Verlet or Symplectic, PHYSICS.md section 1) as a sequence of loop bodies,
 // written once for both engines. The Backend owns the arrays and provides:
 //   StateArrays<Real> arrays();            current pointers and count
-//   void sort_cells();                     sort by cell, drop excluded particles, rebuild ranges
+//   void sort_cells();                     sort by cell, drop excluded particles, rebuild ranges;
+//                                          it may move and clobber pc, press, ace, arho and viscdt (the
+//                                          GPU keeps them in its sort's scratch): write them after a sort
+//                                          before reading them, and fetch arrays() again
 //   std::size_t pending_excluded();        particles flagged since the last sort
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel

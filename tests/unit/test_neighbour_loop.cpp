@@ -184,3 +184,24 @@ TEST(NeighbourLoop, KindRidesInTheCellWord) {
   const DomainBox huge{{0, 0, 0}, {22, 20, 20}, {0, 0, 0}};
   EXPECT_THROW(make_cell_grid(huge, 0.01, 3, 2), std::runtime_error);
 }
+
+TEST(NeighbourLoop, CellReachDefaultsAndKnob) {
+  unsetenv("FIBERSPH_CELL_REACH");
+  const DomainBox box{{0, 0, 0}, {0.1, 0.1, 0.1}, {0, 0, 0}};
+  const double h = 0.005;  // 30^3 cells of 2h/3, 20^3 of h
+  EXPECT_EQ(make_cell_grid(box, h, 3).reach, 2);        // the CPU's default
+  EXPECT_EQ(gpu_cell_reach(box, h, 3, 4500), 3);         // 6 cells of 2h/3 a particle
+  EXPECT_EQ(gpu_cell_reach(box, h, 3, 4499), 2);         // a sparse scene: cells of h
+  // A periodic x 4.8 h long holds 7 cells of 2h/3 but not 5 of h: the sparse scene keeps 2h/3.
+  const DomainBox slab{{0, 0, 0}, {4.8 * h, 0.1, 0.1}, {1, 0, 0}};
+  EXPECT_EQ(make_cell_grid(slab, h, 3, 3).n[0], 7);
+  EXPECT_THROW(make_cell_grid(slab, h, 3, 2), std::runtime_error);
+  EXPECT_EQ(gpu_cell_reach(slab, h, 3, 10), 3);
+  setenv("FIBERSPH_CELL_REACH", "1", 1);
+  EXPECT_EQ(gpu_cell_reach(box, h, 3, 4500), 1);
+  EXPECT_EQ(make_cell_grid(box, h, 3).reach, 1);
+  setenv("FIBERSPH_CELL_REACH", "4", 1);
+  EXPECT_THROW(make_cell_grid(box, h, 3), std::runtime_error);
+  unsetenv("FIBERSPH_CELL_REACH");
+}
+
