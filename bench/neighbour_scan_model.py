@@ -7,7 +7,9 @@ particles sorted by cell as the engines sort them. For warps of 32 consecutive i
   with whole rows of 2 reach + 1 cells, and with rows cut to the support sphere's chord;
 - pairs: in-support pairs the warp runs the pair body for in lockstep when the buffer is handed over
   after every row, and after every plane of rows; and the mean a thread really has.
-- the same with the buffer handed over when a warp vote says some lane holds more than T (VOTES).
+- the same with the buffer handed over when a warp vote says some lane holds more than T (VOTES);
+- pooled: the warp's pairs of a row (of a plane) shared out over its 32 lanes, ceil(sum / 32) pair
+  bodies, as lanes that run one another's pairs would (their i-side loads and sums not counted).
   python3 bench/neighbour_scan_model.py [warps]
 """
 import sys
@@ -52,7 +54,7 @@ def model(reach, warps, n=36):
     def gap(d, r):
         return 0.0 if d == 0 else (d * cs - r if d > 0 else r - (d + 1) * cs)
 
-    tot = np.zeros(5 + len(VOTES))  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs, VOTES
+    tot = np.zeros(7 + len(VOTES))  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs, VOTES, pooled
     for w in range(0, len(inner), 32):
         ws = inner[w: w + 32]
         for dz in range(-reach, reach + 1):
@@ -79,15 +81,18 @@ def model(reach, warps, n=36):
                 plane += ins
                 rows.append(np.array(ins))
                 tot[4] += np.mean(ins)
+                tot[-2] += -(-sum(ins) // 32)
             tot[3] += plane.max()
-            tot[5:] += [voted_flush(rows, b, t) for b, t in VOTES]
+            tot[5:-2] += [voted_flush(rows, b, t) for b, t in VOTES]
+            tot[-1] += -(-int(plane.sum()) // 32)
     return tot / (len(inner) // 32)
 
 
 if __name__ == "__main__":
     warps = int(sys.argv[1]) if len(sys.argv) > 1 else 150
     votes = ",".join(f"pairs_vote_b{b}_t{t}" for b, t in VOTES)
-    print(f"reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean,{votes}")
+    print(f"reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean,{votes},"
+          "pairs_pooled_per_row,pairs_pooled_per_plane")
     for reach in (2, 3):
         r = model(reach, warps)
         print(f"{reach},{2 / reach:.3f}," + ",".join(f"{x:.0f}" for x in r))
