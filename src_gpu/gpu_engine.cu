@@ -195,10 +195,10 @@ template <class Real> class GpuEngine final : public Engine {
 
   // --- Backend for Stepper ---
   StateArrays<Real> arrays() {
-    return {n_, pos_.data(), velrho_.data(), press_, kind_.data(), mk_.data(), idp_.data(),
-            excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), ace_,
-            arho_, viscdt_, visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
-            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), pc_};
+    return {n_, pos_.data(), velrho_.data(), tr_.press, kind_.data(), mk_.data(), idp_.data(),
+            excl_.data(), velm1_.data(), rhom1_.data(), velpre_.data(), rhopre_.data(), tr_.ace,
+            tr_.arho, tr_.viscdt, visc_.data(), nu_.data(), tau_.data(), gradc_.data(), divr_.data(),
+            orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), tr_.pc};
   }
   KrylovArrays<Real> krylov() {
     return {kv_rhs_.data(), kv_r_.data(),  kv_p_.data(),  kv_q_.data(), kv_dinv_.data(),
@@ -330,30 +330,39 @@ template <class Real> class GpuEngine final : public Engine {
   void reserve_scratch(std::size_t bytes, unsigned n) {
     const std::size_t elem =
         std::max({sizeof(Vec3d), sizeof(VelRho<Real>), fibres_ ? sizeof(Sym3<Real>) : std::size_t(0)});
-    const std::size_t need = std::max({bytes, elem * n, transient_bytes(n)});
+    const std::size_t need = std::max({bytes, elem * n, lay_out_transients(n, nullptr, nullptr)});
     if (need > scratch_.size()) scratch_.reset(need);
   }
   // The transients: arrays written after every sort (the cell-relative positions) or in every
   // interaction pass (pressures, rates) and dead at the next sort, which alone uses the scratch
   // buffer otherwise. Sharing it saves 24 bytes a particle in single precision, 32 in double.
-  static constexpr bool kCellPos = sizeof(Real) == sizeof(float);
-  static std::size_t transient_bytes(unsigned n) {
-    return (kCellPos ? align_up(n * sizeof(CellPos)) : 0) + align_up(n * sizeof(PressInv<Real>)) +
-           align_up(n * sizeof(Vec3<Real>)) + 2 * align_up(n * sizeof(Real));
+  struct Transients {
+    CellPos* pc = nullptr;  // single precision only: double runs read the double positions
+    PressInv<Real>* press = nullptr;
+    Vec3<Real>* ace = nullptr;
+    Real *arho = nullptr, *viscdt = nullptr;
+  };
+  // One array after the other from base, each 256-byte aligned, into t; the bytes they take
+  // (base and t null: only measured).
+  static std::size_t lay_out_transients(unsigned n, std::uint8_t* base, Transients* t) {
+    Transients measured;
+    Transients& x = t ? *t : measured;
+    std::size_t off = 0;
+    const auto take = [&](auto*& a, bool used) {
+      using T = std::remove_reference_t<decltype(*a)>;
+      a = used && base ? reinterpret_cast<T*>(base + off) : nullptr;
+      if (used) off += align_up(std::size_t(n) * sizeof(T));
+    };
+    take(x.pc, sizeof(Real) == sizeof(float));
+    take(x.press, true);
+    take(x.ace, true);
+    take(x.arho, true);
+    take(x.viscdt, true);
+    return off;
   }
   void place_transients(unsigned n) {
     reserve_scratch(0, n);
-    std::uint8_t* p = scratch_.data();
-    const auto take = [&](auto*& a, bool used) {
-      using T = std::remove_reference_t<decltype(*a)>;
-      a = used ? reinterpret_cast<T*>(p) : nullptr;
-      if (used) p += align_up(n * sizeof(T));
-    };
-    take(pc_, kCellPos);  // double runs read the double positions
-    take(press_, true);
-    take(ace_, true);
-    take(arho_, true);
-    take(viscdt_, true);
+    lay_out_transients(n, scratch_.data(), &tr_);
   }
   // Sorted copy through the scratch buffer, written back in place (the array keeps its storage).
   template <class T> void gather(DeviceBuffer<T>& v, const unsigned* perm, unsigned n) {
@@ -416,10 +425,7 @@ template <class Real> class GpuEngine final : public Engine {
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
   DeviceBuffer<Vec3d> pos_;
-  CellPos* pc_ = nullptr;  // transients, in the scratch buffer (place_transients)
-  PressInv<Real>* press_ = nullptr;
-  Vec3<Real>* ace_ = nullptr;
-  Real *arho_ = nullptr, *viscdt_ = nullptr;
+  Transients tr_;  // in the scratch buffer (place_transients)
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
   DeviceBuffer<Vec3<Real>> velm1_, velpre_, gradc_;
   DeviceBuffer<Real> rhom1_, rhopre_, max_d_, visc_, nu_, tau_, divr_;

@@ -61,8 +61,9 @@ inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach 
     g.inv_size[a] = d.periodic[a] ? g.n[a] / L : 1.0 / cell;
   }
   // Cell indices share their word with the particle kind (CellPos): at most 2^30 cells.
-  if (double(g.n[0]) * g.n[1] * g.n[2] > kMaxCells && reach > 1) return make_cell_grid(d, h, dim, reach - 1);
-  if (double(g.n[0]) * g.n[1] * g.n[2] > kMaxCells)
+  const double cells = double(g.n[0]) * g.n[1] * g.n[2];
+  if (cells > kMaxCells && reach > 1) return make_cell_grid(d, h, dim, reach - 1);
+  if (cells > kMaxCells)
     throw std::runtime_error("the simulation domain needs more than 2^30 (1.07e9) cells of " + std::to_string(cell) +
                              " m; shrink the domain (pointmin/pointmax) or raise dp");
   return g;
