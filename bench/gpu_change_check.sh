@@ -2,14 +2,20 @@
 # On the device machine, for a change to the GPU engine, in one call: the CPU/GPU parity of every
 # case of xml_cases/ and of the explicit plastic-wall dam break (bench/plastic_wall_parity.sh) for
 # each FIBERSPH_CELL_REACH of REACHES ("default": the engines' own choice), then the 3-D dam break
-# timings of SPECS (label:bin_dir:reach, bench/gpu_time_builds.sh) at TIME_DPS. A short table at the end.
-#   REACHES="default" SPECS="old:.devbin_old:2 new:.devbin:2 new_r3:.devbin:3" bench/gpu_change_check.sh
-#   (carry .devbin and every bin_dir of SPECS)
+# timings of SPECS (label:bin_dir:reach, bench/gpu_time_builds.sh) at TIME_DPS. SAME_BITS (label:bin_dir ...,
+# the first the reference) first checks that the builds' dam-break snapshots are byte-identical
+# (bench/gpu_same_bits.sh); NCU_BINS (label:bin_dir ...) adds Nsight Compute on the Verlet interaction
+# kernel (bench/gpu_ncu.sh) and PROFILE_BIN the synchronised per-part profile at 1 M (bench/gpu_check.sh).
+# REACHES="" skips the parity. A short table at the end.
+#   SAME_BITS="old:.devbin_old new:.devbin" REACHES="default" SPECS="old:.devbin_old:3 new:.devbin:3" \
+#     bench/gpu_change_check.sh   (carry .devbin and every bin_dir of SPECS and SAME_BITS)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export LD_LIBRARY_PATH=$PWD/.devbin/lib
 O=${OUT:-/tmp/fsph_out} && mkdir -p "$O"
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$O/gpu.txt"
+# shellcheck disable=SC2086
+[ -z "${SAME_BITS-}" ] || { OUT=$O bench/gpu_same_bits.sh $SAME_BITS; echo "same bits done (t=$SECONDS s)"; }
 for r in ${REACHES-default}; do
   env=() && [ "$r" = default ] || env=(FIBERSPH_CELL_REACH="$r")
   env "${env[@]}" OMP_NUM_THREADS="${PARITY_THREADS:-16}" CASES="$(ls xml_cases/*_Def.xml)" OUT="/tmp/fsph_parity_$r" \
@@ -22,4 +28,14 @@ done
 grep -h '"cell_reach"' /tmp/fsph_work/*/gpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/gpu default /'
 grep -h '"cell_reach"' /tmp/fsph_work/*/cpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/cpu default /'
 [ -z "${SPECS-}" ] || OUT=$O ROUNDS="${ROUNDS:-1}" TIME_DPS="${TIME_DPS:-0.0045 0.00283}" bench/gpu_time_builds.sh | tail -20
+for spec in ${NCU_BINS-}; do
+  IFS=: read -r label bin <<< "$spec"
+  mkdir -p "$O/ncu_$label"
+  echo "ncu $label:"
+  OUT=$O/ncu_$label BIN=$bin FORMS=verlet_cubic NCU_LIMIT_S=100 bench/gpu_ncu.sh > /dev/null
+  grep -E "Duration|Executed Instructions  |Active Threads|Spilling Requests  |L1/TEX Hit|Issue Slots Busy" \
+    "$O/ncu_$label/ncu_verlet_cubic.txt"
+done
+[ -z "${PROFILE_BIN-}" ] || BIN=$PROFILE_BIN OUT=$O/profile PARITY_CASES= IMPLICIT_DPS= LBOX_DP= TIME_DPS=0.0045 \
+  PROFILE_DP=0.0045 bench/gpu_check.sh 2>&1 | grep -A30 "^profile" | head -40
 echo "t=$SECONDS s"

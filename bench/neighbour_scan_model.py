@@ -9,7 +9,10 @@ particles sorted by cell as the engines sort them. For warps of 32 consecutive i
   after every row, and after every plane of rows; and the mean a thread really has.
 - the same with the buffer handed over when a warp vote says some lane holds more than T (VOTES);
 - pooled: the warp's pairs of a row (of a plane) shared out over its 32 lanes, ceil(sum / 32) pair
-  bodies, as lanes that run one another's pairs would (their i-side loads and sums not counted).
+  bodies, as lanes that run one another's pairs would (their i-side loads and sums not counted);
+- ring (built in session 21 and dropped: 21 % slower on an H100, gpu_register_cap.md): a ring of C
+  pairs a lane; after each row the warp runs as many pairs as its emptiest lane holds, before a row
+  as many as room for the row's candidates needs (RINGS), and at the end what the fullest lane has left.
   python3 bench/neighbour_scan_model.py [warps]
 """
 import sys
@@ -23,6 +26,22 @@ H, S = np.sqrt(3.0), 2 * np.sqrt(3.0)
 # (a warp vote, so the lanes run the pair body together), and always at a plane's end; a lane that
 # fills mid-row hands its B over alone (counted as B pair bodies for the whole warp).
 VOTES = [(32, 8), (32, 12), (32, 16), (48, 16), (48, 24), (64, 32)]
+RINGS = [16, 32, 64]
+
+
+def ring_runs(rows, cap):
+    """Pair bodies a warp runs with a ring of cap entries a lane; rows: (pairs, candidates) per lane."""
+    held, cost = np.zeros(len(rows[0][0]), int), 0
+    for ins, cand in rows:
+        k = int((held + cand - cap).max())
+        if k > 0:
+            cost += k
+            held = np.maximum(held - k, 0)
+        held = held + ins
+        k = int(held.min())
+        cost += k
+        held -= k
+    return cost + int(held.max())
 
 
 def voted_flush(rows, b, t):
@@ -54,9 +73,11 @@ def model(reach, warps, n=36):
     def gap(d, r):
         return 0.0 if d == 0 else (d * cs - r if d > 0 else r - (d + 1) * cs)
 
-    tot = np.zeros(7 + len(VOTES))  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs, VOTES, pooled
+    nv = len(VOTES)  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs, VOTES, pooled x2, RINGS
+    tot = np.zeros(7 + nv + len(RINGS))
     for w in range(0, len(inner), 32):
         ws = inner[w: w + 32]
+        lane_rows = []
         for dz in range(-reach, reach + 1):
             plane = np.zeros(len(ws))
             rows = []
@@ -77,14 +98,16 @@ def model(reach, warps, n=36):
                     lo = max(-reach, int(np.floor((f[0] - e) / cs)))
                     hi = min(reach, int(np.floor((f[0] + e) / cs)))
                     cut.append(start[ci[0] + hi + base + 1] - start[ci[0] + lo + base])
+                lane_rows.append((np.array(ins), np.array(cut)))
                 tot[:3] += [max(full), max(cut), max(ins)]
                 plane += ins
                 rows.append(np.array(ins))
                 tot[4] += np.mean(ins)
-                tot[-2] += -(-sum(ins) // 32)
+                tot[5 + nv] += -(-sum(ins) // 32)
             tot[3] += plane.max()
-            tot[5:-2] += [voted_flush(rows, b, t) for b, t in VOTES]
-            tot[-1] += -(-int(plane.sum()) // 32)
+            tot[5:5 + nv] += [voted_flush(rows, b, t) for b, t in VOTES]
+            tot[6 + nv] += -(-int(plane.sum()) // 32)
+        tot[7 + nv:] += [ring_runs(lane_rows, c) for c in RINGS]
     return tot / (len(inner) // 32)
 
 
@@ -92,7 +115,7 @@ if __name__ == "__main__":
     warps = int(sys.argv[1]) if len(sys.argv) > 1 else 150
     votes = ",".join(f"pairs_vote_b{b}_t{t}" for b, t in VOTES)
     print(f"reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean,{votes},"
-          "pairs_pooled_per_row,pairs_pooled_per_plane")
+          "pairs_pooled_per_row,pairs_pooled_per_plane," + ",".join(f"pairs_ring_{c}" for c in RINGS))
     for reach in (2, 3):
         r = model(reach, warps)
         print(f"{reach},{2 / reach:.3f}," + ",".join(f"{x:.0f}" for x in r))

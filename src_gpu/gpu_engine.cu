@@ -3,7 +3,9 @@
 // the Stepper, the bodies and the physics are the very code the CPU engine runs.
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
+#include <cub/device/device_scan.cuh>
 #include <thrust/iterator/counting_iterator.h>
+#include <thrust/iterator/reverse_iterator.h>
 
 #include <cuda/functional>
 #include <cuda/std/functional>
@@ -79,6 +81,22 @@ __global__ void cell_starts_kernel(unsigned ncells_plus2, unsigned n, const unsi
   }
   start[c] = lo;
 }
+
+// The same from the particles' side: the first particle of each non-empty cell marks its start
+// (start[] holds ~0u before), and start[ncells + 1] = n; a suffix minimum then gives every empty
+// cell the start of the next non-empty one. Two passes over n keys and ncells + 2 starts instead
+// of a binary search per cell (about 5 cells a particle at cells of 2h/3).
+__global__ void cell_marks_kernel(unsigned ncells_plus2, unsigned n, const unsigned* key, unsigned* start) {
+  const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i == 0) start[ncells_plus2 - 1] = n;
+  if (i < n && (i == 0 || key[i] != key[i - 1])) start[key[i]] = i;
+}
+// FIBERSPH_CELL_STARTS=search (a benchmark knob): the binary search per cell of sessions 1-20.
+bool cell_starts_by_search() {
+  const char* v = std::getenv("FIBERSPH_CELL_STARTS");
+  return v && std::string(v) == "search";
+}
+const bool kStartsBySearch = cell_starts_by_search();
 
 int end_bit_for(unsigned max_key) {
   int b = 1;
@@ -248,21 +266,42 @@ template <class Real> class GpuEngine final : public Engine {
       FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, static_cast<unsigned*>(nullptr),
                                                 static_cast<unsigned*>(nullptr), perm_.data(), perm_.data(), int(n), 0,
                                                 end_bit));
-      reserve_scratch(3 * words + bytes, n);
+      std::size_t scan_bytes = 0;  // the cell starts' suffix minimum (a size query: no pointer is read)
+      const auto none = thrust::make_reverse_iterator(static_cast<unsigned*>(nullptr));
+      FSPH_CUDA(
+          cub::DeviceScan::InclusiveScan(nullptr, scan_bytes, none, none, cuda::minimum<unsigned>{}, int(nc + 2)));
+      reserve_scratch(3 * words + std::max(bytes, scan_bytes), n);
       unsigned* key_in = reinterpret_cast<unsigned*>(scratch_.data());
       unsigned* idx_in = reinterpret_cast<unsigned*>(scratch_.data() + words);
       key = reinterpret_cast<unsigned*>(scratch_.data() + 2 * words);
       cell_keys_kernel<<<blocks_for(n), kBlock>>>(n, grid_, pos_.data(), excl_.data(), key_in, idx_in, counts_d_.data());
       FSPH_CUDA_LAUNCH();
+      prof_stop("sort: cell keys", t0);
+      t0 = prof_start();
       FSPH_CUDA(cub::DeviceRadixSort::SortPairs(scratch_.data() + 3 * words, bytes, key_in, key, idx_in, perm_.data(),
                                                 int(n), 0, end_bit));
+      prof_stop("sort: radix sort", t0);
+      t0 = prof_start();
     }
     cell_begin_.resize(nc + 2);  // cell c spans [start[c], start[c + 1])
-    cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key, cell_begin_.data());
-    FSPH_CUDA_LAUNCH();
+    if (kStartsBySearch || n == 0) {
+      cell_starts_kernel<<<blocks_for(nc + 2), kBlock>>>(nc + 2, n, key, cell_begin_.data());
+      FSPH_CUDA_LAUNCH();
+    } else {  // CUB's storage where the sort's was: the sorted keys before it stay intact
+      FSPH_CUDA(cudaMemsetAsync(cell_begin_.data(), 0xFF, (std::size_t(nc) + 2) * sizeof(unsigned)));
+      cell_marks_kernel<<<blocks_for(n), kBlock>>>(nc + 2, n, key, cell_begin_.data());
+      FSPH_CUDA_LAUNCH();
+      const auto starts = thrust::make_reverse_iterator(cell_begin_.data() + std::size_t(nc) + 2);
+      std::size_t scan_bytes = 0;
+      FSPH_CUDA(
+          cub::DeviceScan::InclusiveScan(nullptr, scan_bytes, starts, starts, cuda::minimum<unsigned>{}, int(nc + 2)));
+      const std::size_t words = align_up(std::size_t(n) * sizeof(unsigned));
+      FSPH_CUDA(cub::DeviceScan::InclusiveScan(scratch_.data() + 3 * words, scan_bytes, starts, starts,
+                                               cuda::minimum<unsigned>{}, int(nc + 2)));
+    }
     unsigned long long counts[4];
     FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
-    prof_stop("sort: keys, radix sort, cell starts", t0);
+    prof_stop("sort: cell starts", t0);
     t0 = prof_start();
     unsigned removed = 0;
     for (int r = 1; r < 4; ++r) {

@@ -114,13 +114,14 @@ FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell
 //   beyond the support is skipped, the others lose the cells outside the sphere's x extent;
 // - on the GPU, in-support pairs are collected per row of cells and then handed to f in order, so
 //   that the threads of a warp run f together on real neighbours instead of each idling through
-//   the candidates outside the support. The CPU hands each pair over at once (same order).
-// Benchmark knobs (-D in CMAKE_CUDA_FLAGS, none changes a result bit): FIBERSPH_PAIR_BUFFER_SIZE
-// entries (default 32); FIBERSPH_FLUSH_PER_PLANE collects a whole plane (one dz) instead, which
-// evens the threads' counts but cost 1.6x on an H100 (bench/results/gpu_pair_buffer_variants.md).
-// An entry keeps its row (dy) in the top bits of j: at most kMaxNeighbourIndex particles.
-constexpr unsigned kRowShift = 29;
-constexpr unsigned kMaxNeighbourIndex = (1u << kRowShift) - 1;  // particles, and 2 reach + 1 <= 8
+//   the candidates outside the support. The CPU hands each pair over at once (same order). The
+//   buffer holds one row's pairs, so an entry is the bare index and its distance is rebuilt with
+//   the row's offsets, as the scan made it.
+// Benchmark knob (-D in CMAKE_CUDA_FLAGS; the same pairs in the same order): FIBERSPH_PAIR_BUFFER_SIZE
+// entries (default 32). A plane's pairs at once (sessions 9-16) was 1.6-3x slower on an H100, and a ring
+// of pairs that the warp's lanes run as they agree between rows 21 % slower (session 21):
+// bench/results/gpu_pair_buffer_variants.md, gpu_register_cap.md.
+constexpr unsigned kMaxNeighbourIndex = 0xFFFFFFFFu;  // particle indices are unsigned
 #ifdef __CUDA_ARCH__
 constexpr bool kBufferPairs = true;
 #else
@@ -130,11 +131,6 @@ constexpr bool kBufferPairs = false;  // the host may ask for the buffer (a test
 #define FIBERSPH_PAIR_BUFFER_SIZE 32
 #endif
 constexpr int kPairBuffer = FIBERSPH_PAIR_BUFFER_SIZE;
-#ifdef FIBERSPH_FLUSH_PER_PLANE
-constexpr bool kFlushPerRow = false;
-#else
-constexpr bool kFlushPerRow = true;
-#endif
 
 struct alignas(16) PairBuffer {  // in local memory: indexed at run time
   unsigned b[kPairBuffer];
@@ -163,35 +159,28 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   };
   PairBuffer buf;
   int nbuf = 0;
-  int cz = 0;
-  float oz = 0;
-  const auto dist = [&](const CellPos& pj, unsigned base, float oy) {
+  const auto dist = [&](const CellPos& pj, unsigned base, float oy, float oz) {
     return Vec3<float>{pi.x - pj.x + float(int(base - pj.cell())) * sx, oy - pj.y, oz - pj.z};
   };
-  const auto wrap_y = [&](int cy) { return cy < 0 ? cy + g.n[1] : (cy >= g.n[1] ? cy - g.n[1] : cy); };
-  // base - cell_j is the x cell offset c_i - c_j of a neighbour in row dy of the current plane.
-  const auto flush = [&]() {
+  // The row's buffered pairs, with the row's offsets: base - cell_j is the x cell offset c_i - c_j.
+  const auto flush = [&](unsigned base, float oy, float oz) {
     for (int k = 0; k < nbuf; ++k) {
-      const unsigned j = buf[k] & kMaxNeighbourIndex;
-      const int dy = int(buf[k] >> kRowShift) + lo[1];
-      const unsigned base = unsigned(c0[0]) + g.index(0, wrap_y(c0[1] + dy), cz);
-      const Vec3<float> d = dist(pc[j], base, pi.y - float(dy) * sy);
+      const unsigned j = buf[k];
+      const Vec3<float> d = dist(pc[j], base, oy, oz);
       f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
     }
     nbuf = 0;
   };
-  // Candidates j in [b, e) of row dy, x offsets from base. Direct: handed over at once (a cell of
-  // a wrapped row, whose x offset is the cell's, not the row's that flush() derives).
-  const auto scan = [&](unsigned b, unsigned e, unsigned base, int dy, bool direct) {
-    const float oy = pi.y - float(dy) * sy;
-    const unsigned tag = unsigned(dy - lo[1]) << kRowShift;
+  // Candidates j in [b, e) of a row, x offsets from base. Direct: handed over at once (a cell of
+  // a wrapped row, scanned cell by cell).
+  const auto scan = [&](unsigned b, unsigned e, unsigned base, float oy, float oz, bool direct) {
     for (unsigned j = b; j < e; ++j) {
-      const Vec3<float> d = dist(pc[j], base, oy);
+      const Vec3<float> d = dist(pc[j], base, oy, oz);
       const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
       if (r2 < support2 && j != i) {
         if (Buffered && !direct) {
-          buf[nbuf++] = j | tag;
-          if (nbuf == kPairBuffer) flush();
+          buf[nbuf++] = j;
+          if (nbuf == kPairBuffer) flush(base, oy, oz);
         } else {
           f(j, d, r2);  // no warp to keep together on the CPU: the same pairs in the same order, at once
         }
@@ -201,18 +190,21 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     const float ez = gap(dz, pi.z, sz);
     if (ez * ez >= reach2) continue;
-    cz = c0[2] + dz;
+    int cz = c0[2] + dz;
     if (cz < 0 || cz >= g.n[2]) {
       if (!g.periodic[2]) continue;
       cz = cz < 0 ? cz + g.n[2] : cz - g.n[2];
     }
-    oz = pi.z - float(dz) * sz;
+    const float oz = pi.z - float(dz) * sz;
     for (int dy = lo[1]; dy <= hi[1]; ++dy) {
       const float ey = gap(dy, pi.y, sy), rem = reach2 - ez * ez - ey * ey;
       if (rem <= 0) continue;
       int cy = c0[1] + dy;
-      if ((cy < 0 || cy >= g.n[1]) && !g.periodic[1]) continue;
-      cy = wrap_y(cy);
+      if (cy < 0 || cy >= g.n[1]) {
+        if (!g.periodic[1]) continue;
+        cy = cy < 0 ? cy + g.n[1] : cy - g.n[1];
+      }
+      const float oy = pi.y - float(dy) * sy;
       // The x cells that the chord of half-length sqrt(rem) touches.
       const float ext = sqrtf(rem);
       int xl = int(floorf((pi.x - ext) * inv_sx)), xh = int(floorf((pi.x + ext) * inv_sx));
@@ -222,20 +214,19 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       const unsigned row = g.index(0, cy, cz);
       if (!g.periodic[0] || (xlo >= 0 && xhi < g.n[0])) {
         const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
-        if (a0 <= a1)
-          scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], unsigned(c0[0]) + row, dy, false);
-        if (kFlushPerRow) flush();
+        if (a0 > a1) continue;
+        const unsigned base = unsigned(c0[0]) + row;
+        scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], base, oy, oz, false);
+        flush(base, oy, oz);
         continue;
       }
-      flush();  // the row wraps: cell by cell, images one period away, in order after what is buffered
-      for (int dx = xl; dx <= xh; ++dx) {
+      for (int dx = xl; dx <= xh; ++dx) {  // the row wraps: cell by cell, images one period away
         int cx = c0[0] + dx;
         if (cx < 0 || cx >= g.n[0]) cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
         const unsigned c = row + unsigned(cx);
-        scan(cell_begin[c], cell_end[c], c - unsigned(dx), dy, true);
+        scan(cell_begin[c], cell_end[c], c - unsigned(dx), oy, oz, true);
       }
     }
-    flush();
   }
 }
 

@@ -460,7 +460,7 @@ SimSetup make_setup(const CaseDef& c, const GeneratedParticles& g, const RunOver
 
   // Initial state from the generator (boundary first, as generated).
   const std::size_t n = g.pos.size();
-  if (n > kMaxNeighbourIndex)  // the neighbour loop keeps a row tag above the index (neighbours/cell_grid.h)
+  if (n > kMaxNeighbourIndex)  // particle indices are unsigned (neighbours/cell_grid.h)
     throw RunError(c.file + ": the case generates " + std::to_string(n) + " particles; at most " +
                    std::to_string(kMaxNeighbourIndex) + " are supported: raise dp");
   s.pos = g.pos;
