@@ -259,15 +259,15 @@ template <class Real> class GpuEngine final : public Engine {
     perm_.resize(n);
     unsigned* key = nullptr;
     FSPH_CUDA(cudaMemset(counts_d_.data(), 0, 4 * sizeof(unsigned long long)));
+    const std::size_t words = align_up(std::size_t(n) * sizeof(unsigned));
+    std::size_t scan_bytes = 0;  // the cell starts' suffix minimum
     if (n) {
       const int end_bit = end_bit_for(nc);
-      const std::size_t words = align_up(std::size_t(n) * sizeof(unsigned));
       std::size_t bytes = 0;
       FSPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, static_cast<unsigned*>(nullptr),
                                                 static_cast<unsigned*>(nullptr), perm_.data(), perm_.data(), int(n), 0,
                                                 end_bit));
-      std::size_t scan_bytes = 0;  // the cell starts' suffix minimum (a size query: no pointer is read)
-      const auto none = thrust::make_reverse_iterator(static_cast<unsigned*>(nullptr));
+      const auto none = thrust::make_reverse_iterator(static_cast<unsigned*>(nullptr));  // a size query
       FSPH_CUDA(
           cub::DeviceScan::InclusiveScan(nullptr, scan_bytes, none, none, cuda::minimum<unsigned>{}, int(nc + 2)));
       reserve_scratch(3 * words + std::max(bytes, scan_bytes), n);
@@ -292,10 +292,6 @@ template <class Real> class GpuEngine final : public Engine {
       cell_marks_kernel<<<blocks_for(n), kBlock>>>(nc + 2, n, key, cell_begin_.data());
       FSPH_CUDA_LAUNCH();
       const auto starts = thrust::make_reverse_iterator(cell_begin_.data() + std::size_t(nc) + 2);
-      std::size_t scan_bytes = 0;
-      FSPH_CUDA(
-          cub::DeviceScan::InclusiveScan(nullptr, scan_bytes, starts, starts, cuda::minimum<unsigned>{}, int(nc + 2)));
-      const std::size_t words = align_up(std::size_t(n) * sizeof(unsigned));
       FSPH_CUDA(cub::DeviceScan::InclusiveScan(scratch_.data() + 3 * words, scan_bytes, starts, starts,
                                                cuda::minimum<unsigned>{}, int(nc + 2)));
     }
