@@ -62,6 +62,13 @@ __global__ void cell_keys_kernel(unsigned n, CellGrid g, const Vec3d* pos, const
   }
 }
 
+// Member-wise maximum (the terms are finite: the same value as cuda::maximum on each member).
+struct PairMaximum {
+  template <class T> __host__ __device__ MaxPair<T> operator()(const MaxPair<T>& x, const MaxPair<T>& y) const {
+    return {x.a < y.a ? y.a : x.a, x.b < y.b ? y.b : x.b};
+  }
+};
+
 // Particles flagged since the last sort, by reason (flags are rare: few atomics).
 __global__ void count_flags_kernel(unsigned n, const std::uint8_t* excl, unsigned long long* counts) {
   const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -160,6 +167,7 @@ template <class Real> class GpuEngine final : public Engine {
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
     pend_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
+    max2_d_.resize(1);
     dsum_d_.resize(1);  // every run: the kinetic energy (StopKineticRatio, run.json) is a sum
     nfluid_ = s.count(kKindFluid);
     n_ = unsigned(n);
@@ -235,6 +243,11 @@ template <class Real> class GpuEngine final : public Engine {
   }
   template <class F> double max_over(unsigned n, const F& f) {
     return double(transform_reduce(n, f, cuda::maximum<Real>{}, Real(0), max_d_.data(), "reduce: max"));
+  }
+  // Both maxima in one reduction and one copy back (the time step's two terms).
+  template <class F> MaxPair<double> max2_over(unsigned n, const F& f) {
+    const MaxPair<Real> m = transform_reduce(n, f, PairMaximum{}, MaxPair<Real>{0, 0}, max2_d_.data(), "reduce: max");
+    return {double(m.a), double(m.b)};
   }
   // Sum in double on the device (the Krylov dot products, whatever Real is); one scalar comes back.
   template <class F> double sum_over(unsigned n, const F& f) {
@@ -464,6 +477,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
   DeviceBuffer<Vec3<Real>> velm1_, velpre_, gradc_;
   DeviceBuffer<Real> rhom1_, rhopre_, max_d_, visc_, nu_, tau_, divr_;
+  DeviceBuffer<MaxPair<Real>> max2_d_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

@@ -173,18 +173,27 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   };
   // Candidates j in [b, e) of a row, x offsets from base. Direct: handed over at once (a cell of
   // a wrapped row, scanned cell by cell).
+  // Buffered, the candidates go in chunks no longer than the buffer's room, so it cannot fill inside
+  // one: every candidate's index is stored and the count steps past those in support, no branch a
+  // candidate (a row rarely has more than a chunk: the flush between chunks keeps the pairs' order).
   const auto scan = [&](unsigned b, unsigned e, unsigned base, float oy, float oz, bool direct) {
+    if (Buffered && !direct) {
+      while (b < e) {
+        const unsigned room = unsigned(kPairBuffer - nbuf), stop = e - b > room ? b + room : e;
+        for (unsigned j = b; j < stop; ++j) {
+          const Vec3<float> d = dist(pc[j], base, oy, oz);
+          buf[nbuf] = j;
+          nbuf += (d.x * d.x + d.y * d.y + d.z * d.z < support2) & (j != i);
+        }
+        b = stop;
+        if (b < e) flush(base, oy, oz);
+      }
+      return;
+    }
     for (unsigned j = b; j < e; ++j) {
       const Vec3<float> d = dist(pc[j], base, oy, oz);
       const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
-      if (r2 < support2 && j != i) {
-        if (Buffered && !direct) {
-          buf[nbuf++] = j;
-          if (nbuf == kPairBuffer) flush(base, oy, oz);
-        } else {
-          f(j, d, r2);  // no warp to keep together on the CPU: the same pairs in the same order, at once
-        }
-      }
+      if (r2 < support2 && j != i) f(j, d, r2);  // at once: the same pairs in the same order
     }
   };
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
@@ -206,7 +215,13 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
       }
       const float oy = pi.y - float(dy) * sy;
       // The x cells that the chord of half-length sqrt(rem) touches.
+      // On the GPU by the reciprocal square root (a few ulps, far inside reach2's margin): the chord
+      // only bounds the cells, so the pairs and every result bit stay those of sqrtf.
+#ifdef __CUDA_ARCH__
+      const float ext = rem * rsqrtf(rem);
+#else
       const float ext = sqrtf(rem);
+#endif
       int xl = int(floorf((pi.x - ext) * inv_sx)), xh = int(floorf((pi.x + ext) * inv_sx));
       xl = xl < lo[0] ? lo[0] : xl;
       xh = xh > hi[0] ? hi[0] : xh;

@@ -46,24 +46,33 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
   const bool fluid_i = v.kind[i] == kKindFluid;
   Vec3<Real> ace{0, 0, 0};
   Real arho = 0, ddt = 0, viscdt = 0;
+  [[maybe_unused]] const Real av_fluid = -p.visco * p.c0 * p.h, av_bound = -p.visco_bound * p.c0 * p.h;
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto& dxd, auto r2d) {
     const bool fluid_j = v.fluid_nb(j);
     if (!fluid_i && !fluid_j) return;  // boundary-boundary pairs do not interact
     const VelRho<Real> qj = v.velrho[j];  // with pc[j] (kind, distance) and press[j]: all this pair loads
     const Real r2 = Real(r2d);
     const Vec3<Real> dx = vcast<Real>(dxd);
-    const Real fac = k.fac(fsqrt(r2));
+    const Real r = fsqrt(r2);
+    [[maybe_unused]] const Real rhoj = qj.rho;  // not every form reads it
+    // One IEEE division a pair (the costliest arithmetic of the pair, on the GPU as on the CPU) for
+    // all its reciprocals: 1/(r^2 + eta^2), with artificial viscosity 1/rhobar as well, with the cubic
+    // kernel 1/r (coincident particles, r = 0, have fac = 0: 1 stands in). 1/rho_b is stored per particle.
+    constexpr bool kAv = Visco == kViscoArtificial, kInvR = Kernel::kUsesInvR;
+    const Real r2e = r2 + p.eta2;
+    const Real rsum = kAv ? rhoi + rhoj : Real(1), rr = kInvR && r > Real(0) ? r : Real(1);
+    const Real rec = Real(1) / (r2e * rsum * rr);
+    const Real q_av = rec * rr;  // 1/((r^2 + eta^2)(rho_a + rho_b)), or 1/(r^2 + eta^2) without AV
+    const Real inv_r2e = q_av * rsum;
+    const Real fac = k.fac_inv(r, kInvR ? rec * r2e * rsum : Real(0));
     const Real mj = fluid_j ? p.massfluid : p.massbound;
     const Vec3<Real> dv = vi - qj.vel;
     const Real dvdx = dot(dv, dx);
-    [[maybe_unused]] const Real rhoj = qj.rho;  // not every form reads it
     if constexpr (Grad) {
       if (grad && grad->uses(fluid_j)) grad->add(mj / rhoj, qj.vel - vi, fac * dx, dx);
     }
-    arho += mj * fac * dvdx;
-    // One division for 1/(r^2 + eta^2), used twice; 1/rho_b is stored per particle (divisions are
-    // the costliest arithmetic of the pair, in IEEE float on the GPU as on the CPU).
-    const Real inv_r2e = Real(1) / (r2 + p.eta2);
+    const Real mf = mj * fac;
+    arho += mf * dvdx;
     const Real dot_rr2 = dvdx * inv_r2e;
     viscdt = fmax2(viscdt, fabsr(dot_rr2));  // times h once at the end: the same bits, h > 0
     if (!fluid_i) return;
@@ -71,15 +80,11 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     const Real inv_rhoj = ppj.inv_rho;
     // Pressure.
     const Real prs = (pri + ppj.p) * inv_rhoi * inv_rhoj;
-    Real f = -mj * prs * fac;  // acceleration = f * r_ab
+    [[maybe_unused]] const Real f = -mj * prs * fac;  // acceleration = f * r_ab
     // Viscosity.
-    if constexpr (Visco == kViscoArtificial) {
-      const Real visc = fluid_j ? p.visco : p.visco_bound;
-      if (dvdx < Real(0)) {
-        const Real pi_ab = -visc * p.c0 * p.h * dot_rr2 / (Real(0.5) * (rhoi + rhoj));
-        f += -mj * pi_ab * fac;
-      }
-      ace += f * dx;
+    if constexpr (Visco == kViscoArtificial) {  // -m_b (prs + Pi_ab) gradW_ab; Pi_ab = av v.r / (r^2 + eta^2) / rhobar
+      const Real pi_ab = dvdx < Real(0) ? (fluid_j ? av_fluid : av_bound) * (Real(2) * dvdx * q_av) : Real(0);
+      ace += (-mf * (prs + pi_ab)) * dx;
     } else if constexpr (Visco == kViscoLaminar || Visco == kViscoNnLaminar) {
       ace += f * dx;
       ace += laminar_viscous_pair(dv, fac, r2, mj, laminar_mu_sum_over_rho2<Real, Visco>(v, p, i, j, fluid_j, rhoi, rhoj),

@@ -12,11 +12,16 @@
 
 namespace fsph {
 
+// fac_inv(r, inv_r) is fac given 1/r as well, for a pair loop that has 1/r from a division it
+// shares with its other reciprocals (kUsesInvR: whether the kernel reads it). The gradient's
+// constants are products formed once, in double.
 template <class Real> struct CubicKernel {
+  static constexpr bool kUsesInvR = true;
   Real h, inv_h, a;  // a: normalisation
+  Real g_in, g_out;  // a / h^2 and a / h: fac's factors inside and outside q = 1
   FIBERSPH_INL static CubicKernel make(double h, int dim) {
     const double a = dim == 2 ? 10.0 / (7.0 * kPi * h * h) : 1.0 / (kPi * h * h * h);
-    return {Real(h), Real(1.0 / h), Real(a)};
+    return {Real(h), Real(1.0 / h), Real(a), Real(a / (h * h)), Real(a / h)};
   }
   FIBERSPH_INL Real w(Real r) const {
     const Real q = r * inv_h;
@@ -24,21 +29,24 @@ template <class Real> struct CubicKernel {
     if (q < Real(2)) { const Real t = Real(2) - q; return a * Real(0.25) * t * t * t; }
     return Real(0);
   }
-  FIBERSPH_INL Real fac(Real r) const {
+  // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise; inside q < 1
+  // the 1/r cancels (dW/dr / r = a/h^2 (-3 + 2.25 q)), which saves the pair a division.
+  FIBERSPH_INL Real fac_inv(Real r, Real inv_r) const {
     const Real q = r * inv_h;
     if (q >= Real(2) || r <= Real(0)) return Real(0);
-    // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise; inside q < 1
-    // the 1/r cancels (dW/dr / r = a/h^2 (-3 + 2.25 q)), which saves the pair a division.
-    if (q < Real(1)) return a * inv_h * inv_h * (Real(-3) + Real(2.25) * q);
-    return a * inv_h * (Real(-0.75) * (Real(2) - q) * (Real(2) - q)) / r;
+    if (q < Real(1)) return g_in * (Real(-3) + Real(2.25) * q);
+    return g_out * (Real(-0.75) * (Real(2) - q) * (Real(2) - q)) * inv_r;
   }
+  FIBERSPH_INL Real fac(Real r) const { return fac_inv(r, r > Real(0) ? Real(1) / r : Real(0)); }
 };
 
 template <class Real> struct WendlandKernel {
+  static constexpr bool kUsesInvR = false;
   Real h, inv_h, a;
+  Real g;  // -5 a / h^2
   FIBERSPH_INL static WendlandKernel make(double h, int dim) {
     const double a = dim == 2 ? 7.0 / (4.0 * kPi * h * h) : 21.0 / (16.0 * kPi * h * h * h);
-    return {Real(h), Real(1.0 / h), Real(a)};
+    return {Real(h), Real(1.0 / h), Real(a), Real(-5.0 * a / (h * h))};
   }
   FIBERSPH_INL Real w(Real r) const {
     const Real q = r * inv_h;
@@ -46,13 +54,14 @@ template <class Real> struct WendlandKernel {
     const Real t = Real(1) - Real(0.5) * q;
     return a * t * t * t * t * (Real(2) * q + Real(1));
   }
-  FIBERSPH_INL Real fac(Real r) const {
-    // dW/dr = a/h * (-5 q (1 - q/2)^3), so fac = -5 a (1 - q/2)^3 / h^2: finite at r = 0.
+  // dW/dr = a/h * (-5 q (1 - q/2)^3), so fac = -5 a (1 - q/2)^3 / h^2: finite at r = 0.
+  FIBERSPH_INL Real fac_inv(Real r, Real) const {
     const Real q = r * inv_h;
     if (q >= Real(2)) return Real(0);
     const Real t = Real(1) - Real(0.5) * q;
-    return Real(-5) * a * t * t * t * inv_h * inv_h;
+    return g * (t * t * t);
   }
+  FIBERSPH_INL Real fac(Real r) const { return fac_inv(r, Real(0)); }
 };
 
 }  // namespace fsph

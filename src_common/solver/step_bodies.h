@@ -111,6 +111,17 @@ template <class Real> struct FiniteValue {  // x[i], 0 where not finite
   FIBERSPH_INL Real operator()(unsigned i) const { return ffinite(x[i]) ? x[i] : Real(0); }
 };
 
+// Both terms of the time step in one pass (Backend::max2_over): |dv/dt|^2 and the viscous term.
+template <class Real> struct MaxPair {
+  Real a, b;
+};
+template <class Real> struct DtRateTerms {
+  StateArrays<Real> a;
+  FIBERSPH_INL MaxPair<Real> operator()(unsigned i) const {
+    return {FluidAce2<Real>{a}(i), FiniteValue<Real>{a.viscdt}(i)};
+  }
+};
+
 // Apparent viscosity (and, for the stress form, the stress) of every fluid particle of a
 // non-Newtonian run, from its velocity gradient and the law of its phase.
 template <class Real, class Kernel, bool Stress> struct ViscosityBody {

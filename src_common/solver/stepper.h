@@ -9,6 +9,8 @@
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
 //   template <class F> double max_over(unsigned n, const F& f);      max(0, f(0) .. f(n-1))
+//   template <class F> MaxPair<double> max2_over(unsigned n, const F& f);  the same for both members
+//                                                                    of f's MaxPair, in one pass
 //   std::uint64_t sum_of(const std::uint32_t* x, unsigned n);        sum of x[0..n) (runs with fibres)
 //   template <class F> double sum_over(unsigned n, const F& f);      f(0) + .. + f(n-1) in double (implicit viscosity)
 //   KrylovArrays<Real> krylov();                                     the solver's vectors (implicit viscosity)
@@ -59,7 +61,9 @@ template <class Real, class Backend> class Stepper {
   }
 
  private:
-  void rates(double& max_ace, double& max_viscdt) {
+  // The rates of one interaction pass; with want_dt also the maxima that pick the time step
+  // (a Symplectic predictor's are never read: the corrector's pick the next step).
+  void rates(double& max_ace, double& max_viscdt, bool want_dt = true) {
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, PressureBody<Real>{a, p_.eos});
     dispatch_physics<Real>(s_.params.kernel, s_.visco_kind, s_.params.density_dt,
@@ -69,7 +73,8 @@ template <class Real, class Backend> class Stepper {
       const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
       if constexpr (V == kViscoNnLaminar || V == kViscoNnStress) {
         b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, nb});
-        max_nu_ = b_.max_over(a.n, FiniteValue<Real>{a.nu}) * std::max(1.0, s_.params.visco_bound_factor);
+        if (want_dt)
+          max_nu_ = b_.max_over(a.n, FiniteValue<Real>{a.nu}) * std::max(1.0, s_.params.visco_bound_factor);
       }
       auto interact = [&](auto vi) {
         constexpr int VI = decltype(vi)::value;
@@ -86,8 +91,10 @@ template <class Real, class Backend> class Stepper {
         b_.for_each(a.n, ShiftSumsBody<Real, K>{a, nb, s_.params.shifting});
     });
     if (orient_) orient_rates();
-    max_ace = std::sqrt(b_.max_over(a.n, FluidAce2<Real>{a}));
-    max_viscdt = b_.max_over(a.n, FiniteValue<Real>{a.viscdt});
+    if (!want_dt) return;
+    const MaxPair<double> m = b_.max2_over(a.n, DtRateTerms<Real>{a});
+    max_ace = std::sqrt(m.a);
+    max_viscdt = m.b;
   }
 
   // da/dt of the fibre particles at the state of this interaction pass.
@@ -218,7 +225,7 @@ template <class Real, class Backend> class Stepper {
     b_.for_each(a.n, SaveStartBody<Real>{a});
     if (orient_) b_.for_each(a.n, OrientSaveStartBody<Real>{a});
     double ma, mv;
-    rates(ma, mv);
+    rates(ma, mv, false);
     StepInfo si{dt_pre_, last_limit_};
     if (s_.params.dt_fixed > 0) si = {s_.params.dt_fixed, kDtFixed};
     move_boundaries(t, si.dt);
