@@ -6,7 +6,9 @@
 # the first the reference) first checks that the builds' dam-break snapshots are byte-identical
 # (bench/gpu_same_bits.sh); NCU_BINS (label:bin_dir ...) adds Nsight Compute on the Verlet interaction
 # kernel (bench/gpu_ncu.sh) and PROFILE_BIN the synchronised per-part profile at 1 M (bench/gpu_check.sh).
-# REACHES="" skips the parity. A short table at the end.
+# REACHES="" skips the parity. STAGES orders the stages (default "same_bits parity timings ncu profile"):
+# where device time is short, put the cheap ones first (what a stopped call wrote under $OUT comes back).
+# A short table at the end.
 #   SAME_BITS="old:.devbin_old new:.devbin" REACHES="default" SPECS="old:.devbin_old:3 new:.devbin:3" \
 #     bench/gpu_change_check.sh   (carry .devbin and every bin_dir of SPECS and SAME_BITS)
 set -uo pipefail
@@ -14,28 +16,39 @@ cd "$(dirname "$0")/.."
 export LD_LIBRARY_PATH=$PWD/.devbin/lib
 O=${OUT:-/tmp/fsph_out} && mkdir -p "$O"
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$O/gpu.txt"
-# shellcheck disable=SC2086
-[ -z "${SAME_BITS-}" ] || { OUT=$O bench/gpu_same_bits.sh $SAME_BITS; echo "same bits done (t=$SECONDS s)"; }
-for r in ${REACHES-default}; do
-  env=() && [ "$r" = default ] || env=(FIBERSPH_CELL_REACH="$r")
-  env "${env[@]}" OMP_NUM_THREADS="${PARITY_THREADS:-16}" CASES="$(ls xml_cases/*_Def.xml)" OUT="/tmp/fsph_parity_$r" \
-    bench/plastic_wall_parity.sh > "$O/parity_reach_$r.txt" 2>&1
-  echo "reach $r: parity $(grep -c ',PASS$' "$O/parity_reach_$r.txt") pass, $(grep -c ',FAIL' "$O/parity_reach_$r.txt") fail (t=$SECONDS s)"
-  grep ',FAIL' "$O/parity_reach_$r.txt" | head
-  cp "/tmp/fsph_parity_$r/parity.csv" "$O/parity_reach_$r.csv" 2> /dev/null
-done
-# the reach each engine took by default, from the parity runs' run.json
-grep -h '"cell_reach"' /tmp/fsph_work/*/gpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/gpu default /'
-grep -h '"cell_reach"' /tmp/fsph_work/*/cpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/cpu default /'
-[ -z "${SPECS-}" ] || OUT=$O ROUNDS="${ROUNDS:-1}" TIME_DPS="${TIME_DPS:-0.0045 0.00283}" bench/gpu_time_builds.sh | tail -20
-for spec in ${NCU_BINS-}; do
-  IFS=: read -r label bin <<< "$spec"
-  mkdir -p "$O/ncu_$label"
-  echo "ncu $label:"
-  OUT=$O/ncu_$label BIN=$bin FORMS=verlet_cubic NCU_LIMIT_S=100 bench/gpu_ncu.sh > /dev/null
-  grep -E "Duration|Executed Instructions  |Active Threads|Spilling Requests  |L1/TEX Hit|Issue Slots Busy" \
-    "$O/ncu_$label/ncu_verlet_cubic.txt"
-done
-[ -z "${PROFILE_BIN-}" ] || BIN=$PROFILE_BIN OUT=$O/profile PARITY_CASES= IMPLICIT_DPS= LBOX_DP= TIME_DPS=0.0045 \
-  PROFILE_DP=0.0045 bench/gpu_check.sh 2>&1 | grep -A30 "^profile" | head -40
+same_bits() {
+  # shellcheck disable=SC2086
+  [ -z "${SAME_BITS-}" ] || { OUT=$O bench/gpu_same_bits.sh $SAME_BITS; echo "same bits done (t=$SECONDS s)"; }
+}
+parity() {
+  for r in ${REACHES-default}; do
+    env=() && [ "$r" = default ] || env=(FIBERSPH_CELL_REACH="$r")
+    env "${env[@]}" OMP_NUM_THREADS="${PARITY_THREADS:-16}" CASES="$(ls xml_cases/*_Def.xml)" OUT="/tmp/fsph_parity_$r" \
+      bench/plastic_wall_parity.sh > "$O/parity_reach_$r.txt" 2>&1
+    echo "reach $r: parity $(grep -c ',PASS$' "$O/parity_reach_$r.txt") pass, $(grep -c ',FAIL' "$O/parity_reach_$r.txt") fail (t=$SECONDS s)"
+    grep ',FAIL' "$O/parity_reach_$r.txt" | head
+    cp "/tmp/fsph_parity_$r/parity.csv" "$O/parity_reach_$r.csv" 2> /dev/null
+  done
+  # the reach each engine took by default, from the parity runs' run.json
+  grep -h '"cell_reach"' /tmp/fsph_work/*/gpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/gpu default /'
+  grep -h '"cell_reach"' /tmp/fsph_work/*/cpu_single/run.json 2> /dev/null | sort | uniq -c | sed 's/^/cpu default /'
+}
+timings() {
+  [ -z "${SPECS-}" ] || OUT=$O ROUNDS="${ROUNDS:-1}" TIME_DPS="${TIME_DPS:-0.0045 0.00283}" bench/gpu_time_builds.sh | tail -20
+}
+ncu() {
+  for spec in ${NCU_BINS-}; do
+    IFS=: read -r label bin <<< "$spec"
+    mkdir -p "$O/ncu_$label"
+    echo "ncu $label:"
+    OUT=$O/ncu_$label BIN=$bin FORMS=verlet_cubic NCU_LIMIT_S=100 bench/gpu_ncu.sh > /dev/null
+    grep -E "Duration|Executed Instructions  |Active Threads|Spilling Requests  |L1/TEX Hit|Issue Slots Busy" \
+      "$O/ncu_$label/ncu_verlet_cubic.txt"
+  done
+}
+profile() {
+  [ -z "${PROFILE_BIN-}" ] || BIN=$PROFILE_BIN OUT=$O/profile PARITY_CASES= IMPLICIT_DPS= LBOX_DP= TIME_DPS=0.0045 \
+    PROFILE_DP=0.0045 bench/gpu_check.sh 2>&1 | grep -A30 "^profile" | head -40
+}
+for stage in ${STAGES:-same_bits parity timings ncu profile}; do "$stage"; done
 echo "t=$SECONDS s"
