@@ -58,9 +58,11 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     // One IEEE division a pair (the costliest arithmetic of the pair, on the GPU as on the CPU) for
     // all its reciprocals: 1/(r^2 + eta^2), with artificial viscosity 1/rhobar as well, with the cubic
     // kernel 1/r (coincident particles, r = 0, have fac = 0: 1 stands in). 1/rho_b is stored per particle.
+    // A wall particle never reads 1/rhobar: its densities stay out, so a neighbour's non-finite
+    // density cannot reach its continuity through the shared division.
     constexpr bool kAv = Visco == kViscoArtificial, kInvR = Kernel::kUsesInvR;
     const Real r2e = r2 + p.eta2;
-    const Real rsum = kAv ? rhoi + rhoj : Real(1), rr = kInvR && r > Real(0) ? r : Real(1);
+    const Real rsum = kAv && fluid_i ? rhoi + rhoj : Real(1), rr = kInvR && r > Real(0) ? r : Real(1);
     const Real rec = Real(1) / (r2e * rsum * rr);
     const Real q_av = rec * rr;  // 1/((r^2 + eta^2)(rho_a + rho_b)), or 1/(r^2 + eta^2) without AV
     const Real inv_r2e = q_av * rsum;

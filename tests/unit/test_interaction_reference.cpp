@@ -127,3 +127,21 @@ TEST(InteractionReference, ArtificialViscosityCubic) { expect_matches<CubicKerne
 TEST(InteractionReference, ArtificialViscosityWendland) { expect_matches<WendlandKernel<double>, kViscoArtificial>(false); }
 TEST(InteractionReference, LaminarCubic) { expect_matches<CubicKernel<double>, kViscoLaminar>(true); }
 TEST(InteractionReference, LaminarWendland) { expect_matches<WendlandKernel<double>, kViscoLaminar>(false); }
+
+// A wall particle's continuity reads no density: a neighbour whose density went non-finite (before
+// the check excludes it) leaves the walls' rates finite, also through the pair's shared division.
+TEST(InteractionReference, WallRatesIgnoreANeighboursDensity) {
+  const double h = 0.012;
+  test::ParticleBlock b = cloud(h, 5);
+  for (std::size_t k = 30; k < b.pos.size(); k += 4) b.rho[k] = k % 8 == 2 ? NAN : INFINITY;
+  b.pack();
+  const auto k = CubicKernel<double>::make(h, 3);
+  int walls_reached = 0;
+  for (unsigned a = 0; a < 30; ++a) {
+    const InteractionResult<double> r =
+        interaction_forces<double, CubicKernel<double>, kViscoArtificial, kDdtFourtakas>(a, b.view(), b.grid, &b.begin, &b.end, b.p, k);
+    EXPECT_TRUE(std::isfinite(r.arho) && std::isfinite(r.viscdt)) << "wall " << a;
+    walls_reached += r.arho != 0;
+  }
+  EXPECT_GT(walls_reached, 10);  // the walls do have fluid neighbours
+}

@@ -59,11 +59,13 @@ double difference(const Snapshot& a, const Snapshot& b) {
 }
 }  // namespace
 
-// Before the front meets the far wall (0.3 s), while single against double still measures rounding.
+// At 0.2 s, while single against double still measures rounding: from about 0.15 s the flow
+// amplifies any rounding change some 3x every 0.05 s (E_sd 0.6-1.3e-4 at 0.2 s, 0.74-1.15e-3 at
+// 0.3 s for builds that differ only in the last bits: bench/results/gpu_register_cap.md, sessions 21-22).
 TEST(Validation, SymplecticOneSortAgreesWithTwoSorts) {
-  const test::CaseRun two = run_dam(2, true, 0.3, "1300", "sorts2_double"), once = run_dam(1, true, 0.3, "1300", "sorts1_double");
-  const test::CaseRun two_single = run_dam(2, false, 0.3, "1300", "sorts2_single");
-  const test::CaseRun once_single = run_dam(1, false, 0.3, "1300", "sorts1_single");
+  const test::CaseRun two = run_dam(2, true, 0.2, "1300", "sorts2_double"), once = run_dam(1, true, 0.2, "1300", "sorts1_double");
+  const test::CaseRun two_single = run_dam(2, false, 0.2, "1300", "sorts2_single");
+  const test::CaseRun once_single = run_dam(1, false, 0.2, "1300", "sorts1_single");
   for (const test::CaseRun* r : {&two, &once, &two_single, &once_single}) {
     ASSERT_TRUE(r->outcome.ok) << r->outcome.status;
     ASSERT_FALSE(r->snaps.empty());
