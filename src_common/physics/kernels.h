@@ -12,9 +12,9 @@
 
 namespace fsph {
 
-// fac_inv(r, inv_r) is fac given 1/r as well, for a pair loop that has 1/r from a division it
-// shares with its other reciprocals (kUsesInvR: whether the kernel reads it). The gradient's
-// constants are products formed once, in double.
+// fac_with(r, inv_r) is fac with 1/r from inv_r(), called only where the kernel needs it: a pair
+// loop hands in 1/r from the division it shares with its other reciprocals (kUsesInvR: whether the
+// kernel ever reads it). The gradient's constants are products formed once, in double.
 template <class Real> struct CubicKernel {
   static constexpr bool kUsesInvR = true;
   Real h, inv_h, a;  // a: normalisation
@@ -31,7 +31,6 @@ template <class Real> struct CubicKernel {
   }
   // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise; inside q < 1
   // the 1/r cancels (dW/dr / r = a/h^2 (-3 + 2.25 q)), which saves the pair a division.
-  FIBERSPH_INL Real fac_inv(Real r, Real inv_r) const { return fac_with(r, [inv_r] { return inv_r; }); }
   // Alone, 1/r costs a division: only where q >= 1 asks for it.
   FIBERSPH_INL Real fac(Real r) const { return fac_with(r, [r] { return Real(1) / r; }); }
   template <class InvR> FIBERSPH_INL Real fac_with(Real r, const InvR& inv_r) const {
@@ -57,13 +56,13 @@ template <class Real> struct WendlandKernel {
     return a * t * t * t * t * (Real(2) * q + Real(1));
   }
   // dW/dr = a/h * (-5 q (1 - q/2)^3), so fac = -5 a (1 - q/2)^3 / h^2: finite at r = 0.
-  FIBERSPH_INL Real fac_inv(Real r, Real) const {
+  template <class InvR> FIBERSPH_INL Real fac_with(Real r, const InvR&) const {
     const Real q = r * inv_h;
     if (q >= Real(2)) return Real(0);
     const Real t = Real(1) - Real(0.5) * q;
     return g * (t * t * t);
   }
-  FIBERSPH_INL Real fac(Real r) const { return fac_inv(r, Real(0)); }
+  FIBERSPH_INL Real fac(Real r) const { return fac_with(r, [] { return Real(0); }); }
 };
 
 }  // namespace fsph
