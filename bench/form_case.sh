@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # form_case.sh FORM DIR: writes the 3-D dam break in one of the two formulations of issue 3's
 # targets (verlet_cubic, symplectic_wendland) to DIR and prints its path; symplectic_wendland_sort1
-# is the latter with one cell sort a step (SymplecticSorts 1, as DualSPHysics).
+# is the latter with one cell sort a step (SymplecticSorts 1; DualSPHysics sorts twice, as the default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case $1 in

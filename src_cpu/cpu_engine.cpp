@@ -38,7 +38,7 @@ template <class Real> class CpuEngine final : public Engine {
  public:
   CpuEngine(const SimSetup& s, const EngineOptions& o) : s_(s), stepper_(s_, *this) {
     if (o.threads > 0) omp_set_num_threads(o.threads);
-    grid_ = make_cell_grid(s.domain, s.h, s.dim);
+    grid_ = make_cell_grid(s.domain, s.h, s.dim, cell_reach_setting(), s.cell_skin());
     const std::size_t n = s.pos.size();
     pos_ = s.pos;
     velrho_.resize(n);

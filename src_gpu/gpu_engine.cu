@@ -43,9 +43,42 @@ template <class F> __global__ void __launch_bounds__(1024) for_each_kernel(unsig
   if (i < n) body(i);
 }
 
-template <class T> __global__ void gather_kernel(unsigned n, const unsigned* perm, const T* src, T* dst) {
+// The sort's gathers, several arrays a launch: element i of each array's sorted copy (in the
+// scratch buffer) is element perm[i] of the array; then the copies go back in place.
+struct GatherItem {
+  std::uint8_t* data;  // the array
+  std::uint8_t* tmp;   // its sorted copy
+  unsigned size;       // bytes an element
+};
+constexpr int kGatherMax = 8;
+struct GatherGroup {
+  GatherItem item[kGatherMax];
+  int count = 0;
+};
+// One element in the widest words its size allows (every base is 256-byte aligned).
+__device__ inline void copy_element(const std::uint8_t* s, std::uint8_t* d, unsigned size) {
+  if (size % 16 == 0) {
+    for (unsigned b = 0; b < size; b += 16) *reinterpret_cast<uint4*>(d + b) = *reinterpret_cast<const uint4*>(s + b);
+  } else if (size % 8 == 0) {
+    for (unsigned b = 0; b < size; b += 8) *reinterpret_cast<uint2*>(d + b) = *reinterpret_cast<const uint2*>(s + b);
+  } else if (size % 4 == 0) {
+    for (unsigned b = 0; b < size; b += 4) *reinterpret_cast<unsigned*>(d + b) = *reinterpret_cast<const unsigned*>(s + b);
+  } else if (size % 2 == 0) {
+    for (unsigned b = 0; b < size; b += 2)
+      *reinterpret_cast<unsigned short*>(d + b) = *reinterpret_cast<const unsigned short*>(s + b);
+  } else {
+    for (unsigned b = 0; b < size; ++b) d[b] = s[b];
+  }
+}
+template <bool Gather> __global__ void move_group_kernel(unsigned n, const unsigned* perm, GatherGroup g) {
   const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < n) dst[i] = src[perm[i]];
+  if (i >= n) return;
+  const std::size_t from = Gather ? perm[i] : i;
+  for (int k = 0; k < g.count; ++k) {
+    const GatherItem& it = g.item[k];
+    if (Gather) copy_element(it.data + from * it.size, it.tmp + std::size_t(i) * it.size, it.size);
+    else copy_element(it.tmp + std::size_t(i) * it.size, it.data + std::size_t(i) * it.size, it.size);
+  }
 }
 
 // Cell key per particle (excluded ones sort past the last cell) and counts of exclusions.
@@ -123,7 +156,8 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaGetDeviceProperties(&prop, o.gpu_id));
     device_ = std::string(prop.name) + ", " + std::to_string(prop.totalGlobalMem >> 20) + " MiB, sm_" +
               std::to_string(prop.major) + std::to_string(prop.minor);
-    grid_ = make_cell_grid(s.domain, s.h, s.dim, gpu_cell_reach(s.domain, s.h, s.dim, s.pos.size()));
+    grid_ = make_cell_grid(s.domain, s.h, s.dim, gpu_cell_reach(s.domain, s.h, s.dim, s.pos.size(), s.cell_skin()),
+                           s.cell_skin());
     const std::size_t n = s.pos.size();
     std::vector<VelRho<Real>> velrho(n);
     std::vector<Vec3<Real>> vel(n);
@@ -240,6 +274,7 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA_LAUNCH();
     prof_stop(body_name(typeid(F)), t0);
     pending_valid_ = false;
+    if constexpr (SetsFlags<F>::value) flags_counted_ = false;
   }
   template <class F> double max_over(unsigned n, const F& f) {
     return double(transform_reduce(n, f, cuda::maximum<Real>{}, Real(0), max_d_.data(), "reduce: max"));
@@ -308,8 +343,13 @@ template <class Real> class GpuEngine final : public Engine {
       FSPH_CUDA(cub::DeviceScan::InclusiveScan(scratch_.data() + 3 * words, scan_bytes, starts, starts,
                                                cuda::minimum<unsigned>{}, int(nc + 2)));
     }
+    // The flags counted since the last check (the driver counts them after every step) are the ones
+    // the keys counted: no copy back, and no wait for the device here.
     unsigned long long counts[4];
-    FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
+    if (flags_counted_)
+      for (int r = 0; r < 4; ++r) counts[r] = pending_[r];
+    else
+      FSPH_CUDA(cudaMemcpy(counts, counts_d_.data(), sizeof counts, cudaMemcpyDeviceToHost));
     prof_stop("sort: cell starts", t0);
     t0 = prof_start();
     unsigned removed = 0;
@@ -319,25 +359,12 @@ template <class Real> class GpuEngine final : public Engine {
     }
     nfluid_ -= removed;
     const unsigned nkeep = n - removed;
-    const unsigned* perm = perm_.data();
-    gather(pos_, perm, nkeep);
-    gather(velrho_, perm, nkeep);
-    gather(kind_, perm, nkeep);
-    gather(mk_, perm, nkeep);
-    gather(idp_, perm, nkeep);
-    gather(excl_, perm, nkeep);
-    gather(velm1_, perm, nkeep);
-    gather(rhom1_, perm, nkeep);
-    gather(velpre_, perm, nkeep);
-    gather(rhopre_, perm, nkeep);
-    gather(orient_, perm, nkeep);  // empty (skipped) without fibres
-    gather(orientm1_, perm, nkeep);
-    gather(orientpre_, perm, nkeep);
-    gather(kv_av_, perm, nkeep);  // implicit viscosity only (else empty)
+    gather_state(perm_.data(), nkeep);
     n_ = nkeep;
     resize_rates(nkeep);
     for (auto& p : pending_) p = 0;
     pending_valid_ = true;
+    flags_counted_ = true;
     prof_stop("sort: gather arrays", t0);
   }
 
@@ -378,7 +405,7 @@ template <class Real> class GpuEngine final : public Engine {
   void reserve_scratch(std::size_t bytes, unsigned n) {
     const std::size_t elem =
         std::max({sizeof(Vec3d), sizeof(VelRho<Real>), fibres_ ? sizeof(Sym3<Real>) : std::size_t(0)});
-    const std::size_t need = std::max({bytes, elem * n, lay_out_transients(n, nullptr, nullptr)});
+    const std::size_t need = std::max({bytes, align_up(elem * n), lay_out_transients(n, nullptr, nullptr)});
     if (need > scratch_.size()) scratch_.reset(need);
   }
   // The transients: arrays written after every sort (the cell-relative positions) or in every
@@ -412,16 +439,37 @@ template <class Real> class GpuEngine final : public Engine {
     reserve_scratch(0, n);
     lay_out_transients(n, scratch_.data(), &tr_);
   }
-  // Sorted copy through the scratch buffer, written back in place (the array keeps its storage).
-  template <class T> void gather(DeviceBuffer<T>& v, const unsigned* perm, unsigned n) {
-    if (v.empty()) return;
-    if (n) {
-      T* tmp = reinterpret_cast<T*>(scratch_.data());
-      gather_kernel<<<blocks_for(n), kBlock>>>(n, perm, v.data(), tmp);
+  // Every per-particle state array (empty ones skipped: fibres, the Symplectic and implicit ones).
+  template <class F> void for_each_state_array(F&& f) {
+    f(pos_), f(velrho_), f(kind_), f(mk_), f(idp_), f(excl_), f(velm1_), f(rhom1_), f(velpre_), f(rhopre_);
+    f(orient_), f(orientm1_), f(orientpre_), f(kv_av_);
+  }
+  // Sorted copies through the scratch buffer, written back in place (the arrays keep their storage),
+  // as many arrays a launch as the buffer holds: two launches a group instead of two an array.
+  void gather_state(const unsigned* perm, unsigned n) {
+    GatherGroup g;
+    std::size_t used = 0;
+    const auto flush = [&] {
+      if (g.count == 0) return;
+      move_group_kernel<true><<<blocks_for(n), kBlock>>>(n, perm, g);
       FSPH_CUDA_LAUNCH();
-      FSPH_CUDA(cudaMemcpyAsync(v.data(), tmp, std::size_t(n) * sizeof(T), cudaMemcpyDeviceToDevice));
-    }
-    v.resize(n);  // n never exceeds the old size: no reallocation
+      move_group_kernel<false><<<blocks_for(n), kBlock>>>(n, perm, g);
+      FSPH_CUDA_LAUNCH();
+      g.count = 0;
+      used = 0;
+    };
+    if (n)
+      for_each_state_array([&](auto& v) {
+        if (v.empty()) return;
+        const std::size_t bytes = align_up(std::size_t(n) * sizeof(*v.data()));
+        if (g.count == kGatherMax || used + bytes > scratch_.size()) flush();
+        g.item[g.count++] = {reinterpret_cast<std::uint8_t*>(v.data()), scratch_.data() + used, unsigned(sizeof(*v.data()))};
+        used += bytes;
+      });
+    flush();
+    for_each_state_array([&](auto& v) {
+      if (!v.empty()) v.resize(n);  // n never exceeds the old size: no reallocation
+    });
   }
   // Counted on the device: the driver asks after every step, and copying the flags of every
   // particle would cost more than the count.
@@ -436,6 +484,7 @@ template <class Real> class GpuEngine final : public Engine {
     FSPH_CUDA(cudaMemcpy(c, pend_d_.data(), sizeof c, cudaMemcpyDeviceToHost));
     for (int r = 0; r < 4; ++r) pending_[r] = r == 0 ? 0 : c[r];
     pending_valid_ = true;
+    flags_counted_ = true;
   }
   void resize_rates(unsigned n) {
     place_transients(n);
@@ -472,6 +521,7 @@ template <class Real> class GpuEngine final : public Engine {
   std::uint64_t excluded_[4] = {};
   mutable std::uint64_t pending_[4] = {};
   mutable bool pending_valid_ = true;
+  mutable bool flags_counted_ = true;  // pending_ holds every flag set since the last sort (no check since)
   DeviceBuffer<Vec3d> pos_;
   Transients tr_;  // in the scratch buffer (place_transients)
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour

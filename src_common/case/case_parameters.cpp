@@ -102,7 +102,7 @@ void ParamReader::parameter(const pugi::xml_node& n) {
   if (key == "StepAlgorithm") p_.step_algorithm = pick(1, 2, "1 (Verlet), 2 (Symplectic)");
   else if (key == "VerletSteps") p_.verlet_steps = pick(1, 1 << 30, "an integer >= 1");
   else if (key == "SymplecticSorts")
-    p_.symplectic_sorts = pick(1, 2, "1 (one cell sort a step, before the corrector, as DualSPHysics), 2 (also before the predictor)");
+    p_.symplectic_sorts = pick(1, 2, "1 (one cell sort a step, before the corrector; the predictor keeps its cells within a skin), 2 (also before the predictor, as DualSPHysics)");
   else if (key == "Kernel") p_.kernel = pick(1, 2, "1 (cubic spline), 2 (Wendland)");
   else if (key == "ViscoTreatment") p_.visco_treatment = pick(1, 3, "1 (artificial), 2 (laminar+SPS), 3 (laminar)");
   else if (key == "Visco") p_.visco = at_least(0, false);

@@ -1,5 +1,5 @@
-// Uniform grid of cells of side >= 2h / reach over the simulation domain; a particle's
-// neighbours lie within `reach` cells of its own along each axis. reach 2 (cells of h) scans
+// Uniform grid of cells of side >= (2h + 2 skin) / reach over the simulation domain (skin 0 but for
+// SymplecticSorts 1, cell_grid_setup.h); a particle's neighbours lie within `reach` cells of its own along each axis. reach 2 (cells of h) scans
 // 5^3 h^3 = 125 h^3 around a particle instead of 27 x 8 h^3 = 216 h^3 with reach 1 (cells of
 // 2h): 40 % fewer candidates for the same 4/3 pi (2h)^3 of real neighbours. Particles are sorted by
 // cell index so that the members of a cell are contiguous (coherent memory on CPU and GPU).
@@ -19,6 +19,10 @@ struct CellGrid {
   int n[3];          // cells per axis (1 along y in 2-D)
   int periodic[3];
   int reach;         // cells scanned on each side
+  // SymplecticSorts 1 keeps a sort's cells for the next step's predictor: cells of (2h + 2 skin) / reach
+  // hold every pair while no particle has left its cell by more than skin (m; 0: cells of 2h / reach).
+  double skin;
+  float pad;  // this pass's extra reach of the chord cut: the skin while cells are kept, else 0
 
   FIBERSPH_INL unsigned ncells() const { return unsigned(n[0]) * unsigned(n[1]) * unsigned(n[2]); }
   FIBERSPH_INL int coord(double x, int a) const {
@@ -37,8 +41,8 @@ struct CellGrid {
     const int c[3] = {coord(p.x, 0), coord(p.y, 1), coord(p.z, 2)};
     return cell_pos_at(p, c, kind);
   }
-  // p relative to a given cell, the one it was sorted into and may since have left by a fraction
-  // of a cell (SymplecticSorts 1: the predictor keeps the last sort's cells).
+  // p relative to a given cell, the one it was sorted into and may since have left by up to the
+  // skin (SymplecticSorts 1: the predictor keeps the last sort's cells).
   FIBERSPH_INL CellPos cell_pos_in(const Vec3d& p, unsigned cell, std::uint8_t kind) const {
     const unsigned nx = unsigned(n[0]), ny = unsigned(n[1]);
     const int c[3] = {int(cell % nx), int((cell / nx) % ny), int(cell / (nx * ny))};
@@ -148,11 +152,14 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const float inv_sx = 1.f / sx;  // the chord's cells by a product: reach2's margin covers its rounding
   const int hi[3] = {g.span(0), g.span(1), g.span(2)}, lo[3] = {-hi[0], -hi[1], -hi[2]};
   // The cut keeps a relative margin of 1e-4 on support2, far above the float error (~1e-7) of
-  // the distances it bounds, so no pair that the exact test accepts is cut.
-  const float reach2 = support2 * 1.0001f;
-  // Nearest distance along an axis from the particle (at r in its cell of size s) to the cells
-  // at offset d: the particle's cell-relative coordinate lies in [0, s) (clamped particles at
-  // the grid's edge lie further out, so the bound still holds).
+  // the distances it bounds, so no pair that the exact test accepts is cut. Kept cells (g.pad > 0):
+  // a neighbour may lie up to the skin (any direction) from its cell, while the cut measures from
+  // where the particle is now, so the cut reaches a skin further (the cells' size holds both
+  // particles' moves along the scanned axes).
+  const float reach2 = (g.pad > 0.f ? (sqrtf(support2) + g.pad) * (sqrtf(support2) + g.pad) : support2) * 1.0001f;
+  // Nearest distance along an axis from the particle (at r relative to its cell of size s) to the
+  // cells at offset d: a lower bound wherever r lies (outside [0, s) for a particle clamped at the
+  // grid's edge, or one that left a kept cell).
   const auto gap = [](int d, float r, float s) {
     const float e = d > 0 ? float(d) * s - r : (d < 0 ? r - float(d + 1) * s : 0.f);
     return e > 0 ? e : 0.f;

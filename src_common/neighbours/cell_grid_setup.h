@@ -29,17 +29,26 @@ inline int cell_reach_setting() {
   return r ? r : 2;
 }
 
-inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach = cell_reach_setting()) {
+// skin: how far a particle may leave its cell while the cells are kept (SymplecticSorts 1, m).
+inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach = cell_reach_setting(),
+                               double skin = 0) {
   const auto fits = [&](int r) {  // the periodic cell count below, at reach r
     for (int a = 0; a < 3; ++a)
-      if (d.periodic[a] && !(dim == 2 && a == 1) && std::floor((d.max[a] - d.min[a]) / (2 * h / r)) < 2 * r + 1)
+      if (d.periodic[a] && !(dim == 2 && a == 1) &&
+          std::floor((d.max[a] - d.min[a]) / ((2 * h + 2 * skin) / r)) < 2 * r + 1)
         return false;
     return true;
   };
+  // A periodic axis too short for the skin's wider cells at this reach keeps its cells and sorts
+  // every pass instead (skin 0), rather than scanning fewer, larger cells.
+  if (skin > 0 && !fits(reach)) return make_cell_grid(d, h, dim, reach, 0);
   while (reach > 1 && !fits(reach)) --reach;
   CellGrid g{};
   g.reach = reach;
-  const double cell = 2 * h / reach;
+  g.skin = skin;
+  // reach cells hold the support plus a skin on either side: a particle and its neighbour may each
+  // have left their kept cells by up to the skin.
+  const double cell = (2 * h + 2 * skin) / reach;
   for (int a = 0; a < 3; ++a) {
     const double L = d.max[a] - d.min[a];
     g.origin[a] = d.min[a];
@@ -62,7 +71,7 @@ inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach 
   }
   // Cell indices share their word with the particle kind (CellPos): at most 2^30 cells.
   const double cells = double(g.n[0]) * g.n[1] * g.n[2];
-  if (cells > kMaxCells && reach > 1) return make_cell_grid(d, h, dim, reach - 1);
+  if (cells > kMaxCells && reach > 1) return make_cell_grid(d, h, dim, reach - 1, skin);
   if (cells > kMaxCells)
     throw std::runtime_error("the simulation domain needs more than 2^30 (1.07e9) cells of " + std::to_string(cell) +
                              " m; shrink the domain (pointmin/pointmax) or raise dp");
@@ -73,12 +82,12 @@ inline CellGrid make_cell_grid(const DomainBox& d, double h, int dim, int reach 
 // H100 (fewer candidates outside the support), but each cell costs a 4-byte start: taken while the
 // starts stay within 24 bytes a particle (the 3-D dam break needs about 20), else cells of h, unless
 // only cells of 2h/3 fit a short periodic axis.
-inline int gpu_cell_reach(const DomainBox& d, double h, int dim, std::size_t particles) {
+inline int gpu_cell_reach(const DomainBox& d, double h, int dim, std::size_t particles, double skin = 0) {
   if (const int r = cell_reach_env()) return r;
-  const CellGrid g = make_cell_grid(d, h, dim, 3);  // throws only where every reach would
+  const CellGrid g = make_cell_grid(d, h, dim, 3, skin);  // throws only where every reach would
   if (g.reach != 3 || double(g.ncells()) <= 6.0 * double(particles)) return g.reach;
   try {
-    return make_cell_grid(d, h, dim, 2).reach;
+    return make_cell_grid(d, h, dim, 2, skin).reach;
   } catch (const std::runtime_error&) {
     return 3;
   }

@@ -19,6 +19,8 @@ struct EngineCounters {
   std::uint64_t orient_corrections = 0;  // runs with fibres: restore_orientation() corrections, all updates
   std::uint64_t orient_updates = 0;      // orientation updates per particle (1 a step Verlet, 2 Symplectic)
   ImplicitStats implicit;                // ViscoImplicit runs: solver totals
+  std::uint64_t cells_kept = 0;  // SymplecticSorts 1: predictors that kept the last sort's cells
+  std::uint64_t skin_sorts = 0;  // and those that sorted because a particle could have left its skin
   std::uint64_t excluded() const { return excluded_domain + excluded_rho + excluded_nonfinite; }
 };
 

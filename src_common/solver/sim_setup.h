@@ -53,6 +53,15 @@ struct SimSetup {
   int orient_closure = -1;         // the closure all fibre mks share, or -1 when they differ
   std::size_t orient_particles = 0;  // fluid particles that carry an orientation tensor
   bool has_fibres() const { return !fibres.empty(); }
+  // SymplecticSorts 1: how far a particle may leave its cell before the next predictor must sort
+  // (0: it always sorts: shifting and implicit viscosity move particles past the bound the stepper
+  // checks). A half step moves a particle by dt/2 |v| <= cfl h |v| / (2 c0): 0.1 cfl h holds every
+  // speed up to 0.2 c0, twice weak compressibility's 0.1 c0.
+  double cell_skin() const {
+    const bool kept = params.step_algorithm == 2 && params.symplectic_sorts == 1 && params.shifting == 0 &&
+                      params.visco_implicit == 0;
+    return kept ? 0.1 * cfl * h : 0.0;
+  }
   // NNViscousFirstMoment applies to the laminar non-Newtonian form only (physics/first_moment.h).
   bool first_moment_correction() const { return visco_kind == kViscoNnLaminar && params.nn_viscous_first_moment != 0; }
   // ViscoBoundPlasticSlipLength: the wall factor of the plastic part of a Bingham wall stress; -1: none

@@ -2,6 +2,8 @@
 // OpenMP loops and by the GPU engine's kernels alike. They hold only plain values and
 // pointers, and every formula they apply lives in src_common/physics.
 #pragma once
+#include <type_traits>
+
 #include "neighbours/cell_grid.h"
 #include "physics/first_moment.h"
 #include "physics/integrators.h"
@@ -119,6 +121,18 @@ template <class Real> struct DtRateTerms {
   StateArrays<Real> a;
   FIBERSPH_INL MaxPair<Real> operator()(unsigned i) const {
     return {FluidAce2<Real>{a}(i), FiniteValue<Real>{a.viscdt}(i)};
+  }
+};
+
+// |v_n+1|^2 of a fluid particle as the Symplectic corrector will make it (symplectic_correct),
+// from the rates of its pass: the corrector's move is dt/2 v_n+1 (SymplecticSorts 1 bounds it).
+template <class Real> struct CorrectedSpeed2 {
+  StateArrays<Real> a;
+  double dt;
+  FIBERSPH_INL Real operator()(unsigned i) const {
+    if (a.kind[i] != kKindFluid) return Real(0);
+    const Real v2 = norm2(a.velpre[i] + Real(dt) * a.ace[i]);
+    return v2 >= Real(0) ? v2 : Real(INFINITY);  // NaN: no bound (the check then excludes it)
   }
 };
 
@@ -345,6 +359,21 @@ template <class Real> struct CheckBody {
     a.excl[i] = check_fluid_particle(a.pos[i], q.vel, q.rho, domain, rho_min, rho_max);
   }
 };
+
+// An update and the check in one pass over the particles (nothing moves them in between: no
+// shifting): the same writes in the same order per particle as the two passes, one launch less.
+template <class Update, class Real> struct UpdateAndCheck {
+  Update u;
+  CheckBody<Real> c;
+  FIBERSPH_INL void operator()(unsigned i) const {
+    u(i);
+    c(i);
+  }
+};
+// Bodies that flag particles for exclusion (the GPU counts flags only after them).
+template <class F> struct SetsFlags : std::false_type {};
+template <class Real> struct SetsFlags<CheckBody<Real>> : std::true_type {};
+template <class U, class Real> struct SetsFlags<UpdateAndCheck<U, Real>> : std::true_type {};
 
 template <class Real> struct WrapBody {
   StateArrays<Real> a;

@@ -70,7 +70,7 @@ template <class Real, class Backend> class Stepper {
                            [&](auto ktag, auto vtag, auto dtag) {
       using K = typename decltype(ktag)::type;
       constexpr int V = decltype(vtag)::value;
-      const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
+      const Neighbours<Real, K> nb{scan_grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
       if constexpr (V == kViscoNnLaminar || V == kViscoNnStress) {
         b_.for_each(a.n, ViscosityBody<Real, K, V == kViscoNnStress>{a, nb});
         if (want_dt)
@@ -145,17 +145,35 @@ template <class Real, class Backend> class Stepper {
     b_.for_each(a.n, ShiftApplyBody<Real>{a, p_.h, Real(s_.params.shift_coef), Real(s_.params.shift_tfs), dt});
   }
 
+  CheckBody<Real> check_body(const StateArrays<Real>& a) const {
+    return {a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max), !wrap_deferred()};
+  }
   void check() {
     const StateArrays<Real> a = b_.arrays();
-    b_.for_each(a.n, CheckBody<Real>{a, s_.domain, Real(s_.params.rhop_out_min), Real(s_.params.rhop_out_max),
-                                     !wrap_deferred()});
+    b_.for_each(a.n, check_body(a));
+  }
+  // The step's last update, with the check in the same pass unless shifting moves particles
+  // between them; true: checked.
+  template <class U> bool update_and_check(const StateArrays<Real>& a, const U& u) {
+    if (s_.params.shifting != 0) {
+      b_.for_each(a.n, u);
+      return false;
+    }
+    b_.for_each(a.n, UpdateAndCheck<U, Real>{u, check_body(a)});
+    return true;
   }
 
-  // SymplecticSorts 1, as DualSPHysics: one sort a step, before the corrector; the predictor
-  // keeps the cells of the last sort. The scan bounds distances by the cells, which a particle
-  // may have left by a step's displacement: a pair that close to the support's edge, where the
-  // kernel is nearly zero, can be missed.
+  // SymplecticSorts 1: one sort a step, before the corrector (DualSPHysics sorts before the
+  // predictor as well); the next predictor keeps those cells while no particle has left its cell
+  // by more than the grid's skin, whose cells then still hold every pair (cell_grid_setup.h): the
+  // same pairs as a sort would give. Beyond the skin, or without one (SimSetup::cell_skin), it sorts.
   bool sort_once() const { return symplectic() && s_.params.symplectic_sorts == 1; }
+  // The grid as this pass scans it: kept cells reach a skin further.
+  CellGrid scan_grid() const {
+    CellGrid g = b_.grid();
+    g.pad = cells_kept_ ? float(g.skin) : 0.f;
+    return g;
+  }
   // The periodic wrap then waits for the next sort; without a periodic axis there is none to wait.
   bool wrap_deferred() const {
     const int* p = s_.domain.periodic;
@@ -170,20 +188,35 @@ template <class Real, class Backend> class Stepper {
     }
     b_.sort_cells();
     sorted_ = true;
+    cells_kept_ = false;
+    moved_ = INFINITY;  // until the corrector bounds its move: keeping needs that bound
     if constexpr (sizeof(Real) == sizeof(float)) {
       const StateArrays<Real> a = b_.arrays();
       b_.for_each(a.n, CellPosBody<Real>{a, b_.grid()});
     }
   }
 
-  // SymplecticSorts 1 before the predictor: the last sort's cells, the positions of now. A step
-  // with particles flagged for exclusion sorts instead: they must leave before they interact.
+  // SymplecticSorts 1 before the predictor: the last sort's cells, the positions of now, while the
+  // corrector moved no particle further than the skin. A step with particles flagged for exclusion
+  // sorts instead: they must leave before they interact.
   void sort_or_keep_cells() {
     if (!sort_once() || !sorted_ || b_.pending_excluded() != 0) return sort();
+    if (!(moved_ <= b_.grid().skin)) {  // also a NaN speed, and a grid without a skin
+      if (b_.grid().skin > 0) ++c_.skin_sorts;
+      return sort();
+    }
     if constexpr (sizeof(Real) == sizeof(float)) {
       const StateArrays<Real> a = b_.arrays();
       b_.for_each(a.n, CellKeepBody<Real>{a, b_.grid()});
     }
+    cells_kept_ = true;
+    ++c_.cells_kept;
+  }
+  // After the corrector's rates, before its update: how far it moves a particle from the sorted
+  // positions, dt/2 |v_n+1| (symplectic_correct), with room for the rounding of positions.
+  void bound_corrector_move(const StateArrays<Real>& a, double dt) {
+    if (!sort_once() || b_.grid().skin <= 0) return;
+    moved_ = 0.5 * dt * std::sqrt(b_.max_over(a.n, CorrectedSpeed2<Real>{a, dt})) * (1 + 1e-4);
   }
 
   StepInfo step_verlet(double t) {
@@ -203,19 +236,20 @@ template <class Real, class Backend> class Stepper {
       verlet_count_ = 0;
     }
     const StateArrays<Real> a = b_.arrays();
+    bool checked = false;  // the orientation's update neither reads nor moves what the check reads
     if (implicit_) {
       b_.for_each(a.n, ImplicitVerletKick<Real>{a, b_.krylov(), si.dt, euler});
       if (!solve_viscous(euler ? si.dt : 2 * si.dt, t)) return end_implicit_step(si);
-      b_.for_each(a.n, ImplicitVerletFinish<Real>{a, b_.krylov(), si.dt, euler, p_.eos.rho0});
+      checked = update_and_check(a, ImplicitVerletFinish<Real>{a, b_.krylov(), si.dt, euler, p_.eos.rho0});
     } else {
-      b_.for_each(a.n, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
+      checked = update_and_check(a, VerletBody<Real>{a, si.dt, euler, p_.eos.rho0});
     }
     if (orient_) {
       b_.for_each(a.n, OrientVerletBody<Real>{a, si.dt, euler, p_.orient});
       count_orient_corrections();
     }
     shift(si.dt);
-    check();
+    if (!checked) check();
     return end_implicit_step(si);
   }
 
@@ -244,19 +278,21 @@ template <class Real, class Backend> class Stepper {
     sort();
     rates(ma, mv);
     a = b_.arrays();
+    bound_corrector_move(a, si.dt);
+    bool checked = false;
     if (implicit_) {
       b_.for_each(a.n, ImplicitSymplecticKick<Real>{a, b_.krylov(), si.dt});
       if (!solve_viscous(si.dt, t)) return end_implicit_step(si);
-      b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0, true});
+      checked = update_and_check(a, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0, true});
     } else {
-      b_.for_each(a.n, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
+      checked = update_and_check(a, SymplecticCorrectBody<Real>{a, si.dt, p_.eos.rho0});
     }
     if (orient_) {
       b_.for_each(a.n, OrientSymplecticBody<Real>{a, si.dt, p_.orient});
       count_orient_corrections();
     }
     shift(si.dt);
-    check();
+    if (!checked) check();
     const StepInfo next = pick_dt(ma, mv);
     dt_pre_ = next.dt;
     last_limit_ = next.limit;
@@ -284,7 +320,7 @@ template <class Real, class Backend> class Stepper {
       using K = typename decltype(ktag)::type;
       constexpr int V = decltype(vtag)::value;
       if constexpr (kImplicitForm<V>) {
-        const Neighbours<Real, K> nb{b_.grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
+        const Neighbours<Real, K> nb{scan_grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
         for (int k = 0;; ++k) {
           const ImplicitSolveResult r = imp_.template solve<K, V>(b_, nb, theta);
           ok = record_solve(r, theta, t);
@@ -342,6 +378,8 @@ template <class Real, class Backend> class Stepper {
   int verlet_count_ = 0;
   bool euler_first_;
   bool sorted_ = false;  // a sort has run (SymplecticSorts 1 keeps its cells)
+  bool cells_kept_ = false;  // this pass scans the last sort's cells at moved positions
+  double moved_ = INFINITY;  // bound on any particle's move since the last sort, m (none: infinite)
   bool orient_;  // the case has fibres: integrate the orientation tensor
   bool implicit_;  // ViscoImplicit: backward-Euler viscous term
   ImplicitSolver<Real, Backend> imp_;

@@ -18,7 +18,7 @@ struct ParticleBlock {
   std::vector<PressInv<double>> pinv;  // press and 1/rho, as PressureBody stores them
   std::vector<std::uint8_t> kind;
   unsigned begin = 0, end = 0;  // the one cell holds every particle
-  CellGrid grid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1};
+  CellGrid grid{{-1, -1, -1}, {0, 0, 0}, {10, 10, 10}, {1, 1, 1}, {0, 0, 0}, 1, 0.0, 0.f};
   SphParams<double> p{};
   // Fluid at rest density 1000, pressure 0, for the particles in pos (vel set by the caller).
   void fill_fluid() {

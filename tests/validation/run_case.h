@@ -21,6 +21,7 @@ struct CaseRun {
   SimSetup setup;
   RunOutcome outcome;
   std::vector<Snapshot> snaps;
+  EngineCounters counters;  // the engine's at the end
 };
 
 // A copy of xml_cases/<case_rel> (or of an absolute path) with `from` (which must occur) replaced by `to`, written to a
@@ -57,6 +58,7 @@ inline CaseRun run_case(const std::string& case_rel, const RunOverrides& ov, con
   auto e = make_cpu_engine(r.setup, eo);
   RunContext ctx{out, double_precision ? "double" : "single", 0, true};
   r.outcome = run_simulation(r.setup, *e, ctx);
+  r.counters = e->counters();
   for (const auto& f : list_snapshots(out)) r.snaps.push_back(read_snapshot(f));
   return r;
 }

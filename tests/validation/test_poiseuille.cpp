@@ -72,6 +72,7 @@ TEST(Validation, PoiseuilleImplicitMatchesSeriesSolution) {
 TEST(Validation, PoiseuilleSymplecticOneSortMatchesSeriesSolution) {
   const test::CaseRun r = run_with(R"(<parameter key="SymplecticSorts" value="1" />)", "poiseuille_sort1");
   expect_series(r, "poiseuille one sort");
+  EXPECT_GT(r.counters.cells_kept, 0.9 * double(r.outcome.steps));
   const DomainBox& d = r.setup.domain;
   ASSERT_TRUE(d.periodic[0]);
   for (const Snapshot& s : r.snaps) {

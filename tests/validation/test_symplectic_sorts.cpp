@@ -1,6 +1,7 @@
-// SymplecticSorts 1 (one cell sort a step, before the corrector, as DualSPHysics) against the
-// default two, on the 2-D dam break: the same flow, and, with a density range that the impact
-// leaves, the same exclusions (a step with exclusions pending sorts before the predictor instead).
+// SymplecticSorts 1 (one cell sort a step, before the corrector; the predictor keeps its cells
+// within a skin, so it sees the very pairs a sort would give) against the default two (as
+// DualSPHysics sorts), on the 2-D dam break: the same flow, and, with a density range that the
+// impact leaves, the same exclusions (a step with exclusions pending sorts before the predictor).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,9 +16,11 @@ using namespace fsph;
 namespace {
 constexpr double kDp = 0.04;
 
-test::CaseRun run_dam(int sorts, bool double_precision, double tmax, const char* rho_max, const char* tag) {
-  std::string file = test::edited_case("dambreak2d_koshizuka_Def.xml", R"(key="RhopOutMax" value="1300")",
-                                       std::string(R"(key="RhopOutMax" value=")") + rho_max + "\"", tag);
+// extra: parameters put before RhopOutMax's, after the case's own DtFixed and Shifting (the later wins).
+test::CaseRun run_dam(int sorts, bool double_precision, double tmax, const char* rho_max, const char* tag,
+                      const std::string& extra = "", const std::string& base = "dambreak2d_koshizuka_Def.xml") {
+  std::string file = test::edited_case(base, R"(<parameter key="RhopOutMax" value="1300")",
+                                       extra + R"(<parameter key="RhopOutMax" value=")" + rho_max + "\"", tag);
   if (sorts == 1) {
     const std::string once = test::edited_case(file, R"(<parameter key="StepAlgorithm" value="2")",
                                                R"(<parameter key="SymplecticSorts" value="1" /><parameter key="StepAlgorithm" value="2")",
@@ -70,9 +73,15 @@ TEST(Validation, SymplecticOneSortAgreesWithTwoSorts) {
     ASSERT_TRUE(r->outcome.ok) << r->outcome.status;
     ASSERT_FALSE(r->snaps.empty());
   }
-  // In double, one sort a step only reorders the sums (and would miss a pair drifting across the
-  // support's edge): far below what single precision changes. In single, the positions relative
-  // to the kept cells round differently: within the precision's own error (single against double).
+  // In double, one sort a step only reorders the sums: far below what single precision changes. In
+  // single, the positions relative to the kept cells round differently: within the precision's own
+  // error (single against double). Nearly every predictor kept its cells (the flow stays far below
+  // 0.2 c0, which the skin holds), or the path went untested.
+  for (const test::CaseRun* r : {&once, &once_single}) {
+    EXPECT_GT(r->counters.cells_kept, 0.9 * double(r->outcome.steps));
+    EXPECT_LT(r->counters.skin_sorts, 0.01 * double(r->outcome.steps) + 1);
+  }
+  EXPECT_EQ(two.counters.cells_kept, 0u);
   const double e_sd = difference(two_single.snaps.back(), two.snaps.back());
   const double d_double = difference(once.snaps.back(), two.snaps.back());
   const double d_single = difference(once_single.snaps.back(), two.snaps.back());
@@ -93,4 +102,36 @@ TEST(Validation, SymplecticOneSortExcludesLikeTwoSorts) {
   std::printf("particles at 0.8 s: %.0f with two sorts, %.0f with one (of %.0f)\n", n2, n1, n0);
   EXPECT_LT(n2, n0 - 10);  // exclusions happened, or the path went untested
   EXPECT_NEAR(n0 - n1, n0 - n2, 0.2 * (n0 - n2));
+}
+
+// cflnumber 0.02 makes the skin 0.1 CFL h = 0.002 h, and a fixed step of about CFL 0.3 moves a
+// particle further than that once it runs faster than 0.9 m/s: from then on the corrector's bound
+// exceeds the skin and the next predictor sorts; slower steps keep the cells. Either way the
+// double run follows the two-sort one to rounding.
+TEST(Validation, SymplecticOneSortSortsWhereTheSkinCannotHold) {
+  const std::string cfl = test::edited_case("dambreak2d_koshizuka_Def.xml", R"(<cflnumber value="0.2" />)",
+                                            R"(<cflnumber value="0.02" />)", "skin_cfl");
+  const std::string dt = R"(<parameter key="DtFixed" value="0.00025" />)";
+  const test::CaseRun two = run_dam(2, true, 0.3, "1300", "skin2", dt, cfl);
+  const test::CaseRun once = run_dam(1, true, 0.3, "1300", "skin1", dt, cfl);
+  std::remove(cfl.c_str());
+  for (const test::CaseRun* r : {&two, &once}) {
+    ASSERT_TRUE(r->outcome.ok) << r->outcome.status;
+    ASSERT_FALSE(r->snaps.empty());
+  }
+  std::printf("steps %llu: kept cells %llu, sorted for the skin %llu\n", (unsigned long long)once.outcome.steps,
+              (unsigned long long)once.counters.cells_kept, (unsigned long long)once.counters.skin_sorts);
+  EXPECT_GT(once.counters.skin_sorts, 0u);
+  EXPECT_GT(once.counters.cells_kept, 0u);
+  EXPECT_EQ(once.counters.skin_sorts + once.counters.cells_kept + 1, once.outcome.steps);  // the first step sorts
+  EXPECT_LT(difference(once.snaps.back(), two.snaps.back()), 1e-9);
+}
+
+// Shifting moves particles past what the corrector bounds: no skin, every predictor sorts.
+TEST(Validation, SymplecticOneSortWithShiftingSortsEveryStep) {
+  const test::CaseRun r = run_dam(1, true, 0.05, "1300", "skin_shift", R"(<parameter key="Shifting" value="1" />)");
+  ASSERT_TRUE(r.outcome.ok) << r.outcome.status;
+  EXPECT_EQ(r.setup.cell_skin(), 0.0);
+  EXPECT_EQ(r.counters.cells_kept, 0u);
+  EXPECT_GT(r.outcome.steps, 20u);
 }
