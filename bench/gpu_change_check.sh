@@ -6,7 +6,7 @@
 # the first the reference) first checks that the builds' dam-break snapshots are byte-identical
 # (bench/gpu_same_bits.sh); NCU_BINS (label:bin_dir ...) adds Nsight Compute on the Verlet interaction
 # kernel (bench/gpu_ncu.sh) and PROFILE_BIN the synchronised per-part profile at 1 M (bench/gpu_check.sh).
-# REACHES="" skips the parity; SORT1_CASES adds cases run with SymplecticSorts 1. STAGES orders the stages (default "same_bits parity timings ncu profile"):
+# REACHES="" skips the parity; SORT1_CASES adds cases run with SymplecticSorts 1 (PARITY_DEFAULTS=0: those alone). STAGES orders the stages (default "same_bits parity timings ncu profile"):
 # where device time is short, put the cheap ones first (what a stopped call wrote under $OUT comes back).
 # A short table at the end.
 #   SAME_BITS="old:.devbin_old new:.devbin" REACHES="default" SPECS="old:.devbin_old:3 new:.devbin:3" \
@@ -32,7 +32,7 @@ sort1_cases() {
 parity() {
   for r in ${REACHES-default}; do
     env=() && [ "$r" = default ] || env=(FIBERSPH_CELL_REACH="$r")
-    env "${env[@]}" OMP_NUM_THREADS="${PARITY_THREADS:-16}" CASES="$(ls xml_cases/*_Def.xml) $(sort1_cases)" OUT="/tmp/fsph_parity_$r" \
+    env "${env[@]}" OMP_NUM_THREADS="${PARITY_THREADS:-16}" CASES="$([ "${PARITY_DEFAULTS:-1}" = 0 ] || ls xml_cases/*_Def.xml) $(sort1_cases)" OUT="/tmp/fsph_parity_$r" \
       bench/plastic_wall_parity.sh > "$O/parity_reach_$r.txt" 2>&1
     echo "reach $r: parity $(grep -c ',PASS$' "$O/parity_reach_$r.txt") pass, $(grep -c ',FAIL' "$O/parity_reach_$r.txt") fail (t=$SECONDS s)"
     grep ',FAIL' "$O/parity_reach_$r.txt" | head
