@@ -30,15 +30,33 @@ std::vector<ProfileEntry> ProfileTable::entries() const {
   return v;
 }
 
-std::string body_name(const std::type_info& t) {
-  int status = 0;
-  std::unique_ptr<char, void (*)(void*)> d(abi::__cxa_demangle(t.name(), nullptr, nullptr, &status), std::free);
-  std::string s = status == 0 && d ? d.get() : t.name();
+namespace {
+// "ns::Name<args>" -> "Name".
+std::string short_name(std::string s) {
   const auto lt = s.find('<');
   if (lt != std::string::npos) s.erase(lt);
   const auto colon = s.rfind("::");
   if (colon != std::string::npos) s.erase(0, colon + 2);
   return s;
+}
+}  // namespace
+
+std::string body_name(const std::type_info& t) {
+  int status = 0;
+  std::unique_ptr<char, void (*)(void*)> d(abi::__cxa_demangle(t.name(), nullptr, nullptr, &status), std::free);
+  const std::string s = status == 0 && d ? d.get() : t.name();
+  const std::string name = short_name(s);
+  // A fused update and check (step_bodies.h) is named for its update, so profiles keep their parts.
+  if (name == "UpdateAndCheck") {
+    const auto lt = s.find('<');
+    int depth = 0;
+    for (std::size_t k = lt + 1; k < s.size(); ++k) {
+      if (s[k] == '<') ++depth;
+      else if (s[k] == '>') --depth;
+      else if (s[k] == ',' && depth == 0) return short_name(s.substr(lt + 1, k - lt - 1)) + " + CheckBody";
+    }
+  }
+  return name;
 }
 
 }  // namespace fsph
