@@ -2,14 +2,14 @@
 # On the device machine: the builds given as label:bin_dir (first: the reference) run the 3-D dam
 # break (both formulations of issue 3, dp DP, STEPS steps, single) on the GPU, and each snapshot
 # must be byte-identical to the reference's: a change that moves no arithmetic (where a buffer
-# lives, register caps, load order) then inherits the reference's CPU/GPU parity. Table to $OUT/same_bits.txt.
+# lives, register caps, load order) then inherits the reference's CPU/GPU parity. Table to $OUT/same_bits.txt. SAME_BITS_FORMS: the forms (bench/form_case.sh).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 OUT=${OUT:-/tmp/fsph_out}
 W=/tmp/fsph_same_bits && rm -rf "$W" && mkdir -p "$W" "$OUT"
 compare() {
 status=0
-for form in verlet_cubic symplectic_wendland; do
+for form in ${SAME_BITS_FORMS:-verlet_cubic symplectic_wendland}; do
   c=$(bench/form_case.sh "$form" "$W")
   ref=""
   for spec in "$@"; do

@@ -151,17 +151,18 @@ template <class Real> class CpuEngine final : public Engine {
     if (prof_.on()) prof_.add("reduce: max", wall_now() - t0);
     return m;
   }
-  template <class F> MaxPair<double> max2_over(unsigned n, const F& f) {
+  template <class F> MaxTerms<double> max_terms_over(unsigned n, const F& f) {
     const double t0 = prof_.on() ? wall_now() : 0;
-    double ma = 0, mb = 0;
-#pragma omp parallel for schedule(static) reduction(max : ma, mb)
+    double ma = 0, mb = 0, mc = 0;
+#pragma omp parallel for schedule(static) reduction(max : ma, mb, mc)
     for (long i = 0; i < long(n); ++i) {
       const auto m = f(unsigned(i));
       if (double(m.a) > ma) ma = double(m.a);
       if (double(m.b) > mb) mb = double(m.b);
+      if (double(m.c) > mc) mc = double(m.c);
     }
     if (prof_.on()) prof_.add("reduce: max", wall_now() - t0);
-    return {ma, mb};
+    return {ma, mb, mc};
   }
   template <class F> double sum_over(unsigned n, const F& f) {
     const double t0 = prof_.on() ? wall_now() : 0;

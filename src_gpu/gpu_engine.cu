@@ -95,10 +95,10 @@ __global__ void cell_keys_kernel(unsigned n, CellGrid g, const Vec3d* pos, const
   }
 }
 
-// Member-wise maximum (the terms are finite: the same value as cuda::maximum on each member).
-struct PairMaximum {
-  template <class T> __host__ __device__ MaxPair<T> operator()(const MaxPair<T>& x, const MaxPair<T>& y) const {
-    return {x.a < y.a ? y.a : x.a, x.b < y.b ? y.b : x.b};
+// Member-wise maximum (the terms are not NaN: the same value as cuda::maximum on each member).
+struct TermsMaximum {
+  template <class T> __host__ __device__ MaxTerms<T> operator()(const MaxTerms<T>& x, const MaxTerms<T>& y) const {
+    return {x.a < y.a ? y.a : x.a, x.b < y.b ? y.b : x.b, x.c < y.c ? y.c : x.c};
   }
 };
 
@@ -279,10 +279,10 @@ template <class Real> class GpuEngine final : public Engine {
   template <class F> double max_over(unsigned n, const F& f) {
     return double(transform_reduce(n, f, cuda::maximum<Real>{}, Real(0), max_d_.data(), "reduce: max"));
   }
-  // Both maxima in one reduction and one copy back (the time step's two terms).
-  template <class F> MaxPair<double> max2_over(unsigned n, const F& f) {
-    const MaxPair<Real> m = transform_reduce(n, f, PairMaximum{}, MaxPair<Real>{0, 0}, max2_d_.data(), "reduce: max");
-    return {double(m.a), double(m.b)};
+  // The maxima of a pass in one reduction and one copy back (the time step's terms, the move bound).
+  template <class F> MaxTerms<double> max_terms_over(unsigned n, const F& f) {
+    const MaxTerms<Real> m = transform_reduce(n, f, TermsMaximum{}, MaxTerms<Real>{0, 0, 0}, max2_d_.data(), "reduce: max");
+    return {double(m.a), double(m.b), double(m.c)};
   }
   // Sum in double on the device (the Krylov dot products, whatever Real is); one scalar comes back.
   template <class F> double sum_over(unsigned n, const F& f) {
@@ -527,7 +527,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
   DeviceBuffer<Vec3<Real>> velm1_, velpre_, gradc_;
   DeviceBuffer<Real> rhom1_, rhopre_, max_d_, visc_, nu_, tau_, divr_;
-  DeviceBuffer<MaxPair<Real>> max2_d_;
+  DeviceBuffer<MaxTerms<Real>> max2_d_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

@@ -113,17 +113,6 @@ template <class Real> struct FiniteValue {  // x[i], 0 where not finite
   FIBERSPH_INL Real operator()(unsigned i) const { return ffinite(x[i]) ? x[i] : Real(0); }
 };
 
-// Both terms of the time step in one pass (Backend::max2_over): |dv/dt|^2 and the viscous term.
-template <class Real> struct MaxPair {
-  Real a, b;
-};
-template <class Real> struct DtRateTerms {
-  StateArrays<Real> a;
-  FIBERSPH_INL MaxPair<Real> operator()(unsigned i) const {
-    return {FluidAce2<Real>{a}(i), FiniteValue<Real>{a.viscdt}(i)};
-  }
-};
-
 // |v_n+1|^2 of a fluid particle as the Symplectic corrector will make it (symplectic_correct),
 // from the rates of its pass: the corrector's move is dt/2 v_n+1 (SymplecticSorts 1 bounds it).
 template <class Real> struct CorrectedSpeed2 {
@@ -133,6 +122,21 @@ template <class Real> struct CorrectedSpeed2 {
     if (a.kind[i] != kKindFluid) return Real(0);
     const Real v2 = norm2(a.velpre[i] + Real(dt) * a.ace[i]);
     return v2 >= Real(0) ? v2 : Real(INFINITY);  // NaN: no bound (the check then excludes it)
+  }
+};
+
+// The maxima of a pass in one reduction (Backend::max_terms_over): the time step's |dv/dt|^2 and
+// viscous term, and with move_dt > 0 (a Symplectic corrector of SymplecticSorts 1) the |v_n+1|^2
+// that bounds its moves (CorrectedSpeed2).
+template <class Real> struct MaxTerms {
+  Real a, b, c;
+};
+template <class Real> struct DtRateTerms {
+  StateArrays<Real> a;
+  double move_dt = 0;
+  FIBERSPH_INL MaxTerms<Real> operator()(unsigned i) const {
+    return {FluidAce2<Real>{a}(i), FiniteValue<Real>{a.viscdt}(i),
+            move_dt > 0 ? CorrectedSpeed2<Real>{a, move_dt}(i) : Real(0)};
   }
 };
 

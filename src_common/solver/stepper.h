@@ -9,8 +9,8 @@
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
 //   template <class F> double max_over(unsigned n, const F& f);      max(0, f(0) .. f(n-1))
-//   template <class F> MaxPair<double> max2_over(unsigned n, const F& f);  the same for both members
-//                                                                    of f's MaxPair, in one pass
+//   template <class F> MaxTerms<double> max_terms_over(unsigned n, const F& f);  the same for each
+//                                                                    member of f's MaxTerms, in one pass
 //   std::uint64_t sum_of(const std::uint32_t* x, unsigned n);        sum of x[0..n) (runs with fibres)
 //   template <class F> double sum_over(unsigned n, const F& f);      f(0) + .. + f(n-1) in double (implicit viscosity)
 //   KrylovArrays<Real> krylov();                                     the solver's vectors (implicit viscosity)
@@ -62,8 +62,9 @@ template <class Real, class Backend> class Stepper {
 
  private:
   // The rates of one interaction pass; with want_dt also the maxima that pick the time step
-  // (a Symplectic predictor's are never read: the corrector's pick the next step).
-  void rates(double& max_ace, double& max_viscdt, bool want_dt = true) {
+  // (a Symplectic predictor's are never read: the corrector's pick the next step), and with
+  // move_dt > 0 the bound on the corrector's moves over move_dt (SymplecticSorts 1, in the same pass).
+  void rates(double& max_ace, double& max_viscdt, bool want_dt = true, double move_dt = 0) {
     const StateArrays<Real> a = b_.arrays();
     b_.for_each(a.n, PressureBody<Real>{a, p_.eos});
     dispatch_physics<Real>(s_.params.kernel, s_.visco_kind, s_.params.density_dt,
@@ -92,9 +93,12 @@ template <class Real, class Backend> class Stepper {
     });
     if (orient_) orient_rates();
     if (!want_dt) return;
-    const MaxPair<double> m = b_.max2_over(a.n, DtRateTerms<Real>{a});
+    const MaxTerms<double> m = b_.max_terms_over(a.n, DtRateTerms<Real>{a, move_dt});
     max_ace = std::sqrt(m.a);
     max_viscdt = m.b;
+    // The corrector moves a particle by dt/2 |v_n+1| (symplectic_correct), with room for the
+    // rounding of positions.
+    if (move_dt > 0) moved_ = 0.5 * move_dt * std::sqrt(m.c) * (1 + 1e-4);
   }
 
   // da/dt of the fibre particles at the state of this interaction pass.
@@ -212,12 +216,8 @@ template <class Real, class Backend> class Stepper {
     cells_kept_ = true;
     ++c_.cells_kept;
   }
-  // After the corrector's rates, before its update: how far it moves a particle from the sorted
-  // positions, dt/2 |v_n+1| (symplectic_correct), with room for the rounding of positions.
-  void bound_corrector_move(const StateArrays<Real>& a, double dt) {
-    if (!sort_once() || b_.grid().skin <= 0) return;
-    moved_ = 0.5 * dt * std::sqrt(b_.max_over(a.n, CorrectedSpeed2<Real>{a, dt})) * (1 + 1e-4);
-  }
+  // The corrector's step, over which its rates pass bounds its moves, where kept cells need it.
+  double move_bound_dt(double dt) const { return sort_once() && b_.grid().skin > 0 ? dt : 0.0; }
 
   StepInfo step_verlet(double t) {
     sort();
@@ -276,9 +276,8 @@ template <class Real, class Backend> class Stepper {
     }
     // Re-sort so the corrector sees exact neighbour lists at the predicted positions.
     sort();
-    rates(ma, mv);
+    rates(ma, mv, true, move_bound_dt(si.dt));
     a = b_.arrays();
-    bound_corrector_move(a, si.dt);
     bool checked = false;
     if (implicit_) {
       b_.for_each(a.n, ImplicitSymplecticKick<Real>{a, b_.krylov(), si.dt});
