@@ -97,6 +97,7 @@ template <class Real> class CpuEngine final : public Engine {
     return c;
   }
   int cell_reach() const override { return grid_.reach; }
+  double cell_skin() const override { return grid_.skin; }
   double bytes_per_particle() const override {
     const double n = double(std::max<std::size_t>(1, pos_.size()));
     double b = 0;

@@ -201,7 +201,7 @@ template <class Real> class GpuEngine final : public Engine {
     counts_d_.upload(std::vector<unsigned long long>(4, 0));
     pend_d_.upload(std::vector<unsigned long long>(4, 0));
     max_d_.resize(1);
-    max2_d_.resize(1);
+    terms_d_.resize(1);
     dsum_d_.resize(1);  // every run: the kinetic energy (StopKineticRatio, run.json) is a sum
     nfluid_ = s.count(kKindFluid);
     n_ = unsigned(n);
@@ -227,6 +227,7 @@ template <class Real> class GpuEngine final : public Engine {
     return c;
   }
   int cell_reach() const override { return grid_.reach; }
+  double cell_skin() const override { return grid_.skin; }
   double bytes_per_particle() const override {
     double b = pos_.bytes() + velrho_.bytes() + kind_.bytes() + mk_.bytes() + idp_.bytes() + excl_.bytes() +
                velm1_.bytes() + rhom1_.bytes() + velpre_.bytes() + rhopre_.bytes() + perm_.bytes() + cell_begin_.bytes() +
@@ -281,7 +282,7 @@ template <class Real> class GpuEngine final : public Engine {
   }
   // The maxima of a pass in one reduction and one copy back (the time step's terms, the move bound).
   template <class F> MaxTerms<double> max_terms_over(unsigned n, const F& f) {
-    const MaxTerms<Real> m = transform_reduce(n, f, TermsMaximum{}, MaxTerms<Real>{0, 0, 0}, max2_d_.data(), "reduce: max");
+    const MaxTerms<Real> m = transform_reduce(n, f, TermsMaximum{}, MaxTerms<Real>{0, 0, 0}, terms_d_.data(), "reduce: max");
     return {double(m.a), double(m.b), double(m.c)};
   }
   // Sum in double on the device (the Krylov dot products, whatever Real is); one scalar comes back.
@@ -527,7 +528,7 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<VelRho<Real>> velrho_;  // velocity and density: one load per neighbour
   DeviceBuffer<Vec3<Real>> velm1_, velpre_, gradc_;
   DeviceBuffer<Real> rhom1_, rhopre_, max_d_, visc_, nu_, tau_, divr_;
-  DeviceBuffer<MaxTerms<Real>> max2_d_;
+  DeviceBuffer<MaxTerms<Real>> terms_d_;
   DeviceBuffer<std::uint8_t> kind_, excl_, cub_tmp_, scratch_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<std::uint32_t> idp_, orient_fix_, sum_d_;

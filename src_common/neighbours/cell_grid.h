@@ -156,7 +156,8 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   // a neighbour may lie up to the skin (any direction) from its cell, while the cut measures from
   // where the particle is now, so the cut reaches a skin further (the cells' size holds both
   // particles' moves along the scanned axes).
-  const float reach2 = (g.pad > 0.f ? (sqrtf(support2) + g.pad) * (sqrtf(support2) + g.pad) : support2) * 1.0001f;
+  const float padded = g.pad > 0.f ? sqrtf(support2) + g.pad : 0.f;
+  const float reach2 = (g.pad > 0.f ? padded * padded : support2) * 1.0001f;
   // Nearest distance along an axis from the particle (at r relative to its cell of size s) to the
   // cells at offset d: a lower bound wherever r lies (outside [0, s) for a particle clamped at the
   // grid's edge, or one that left a kept cell).

@@ -53,11 +53,16 @@ template <class Real> FIBERSPH_INL Vec3d symplectic_correct_dpos(Vec3<Real> v_ne
   return {0.5 * dt * double(v_new.x), 0.5 * dt * double(v_new.y), 0.5 * dt * double(v_new.z)};
 }
 
+// Corrector velocity v+ = v + dt a^ (the corrector's move, dpos, is dt/2 v+).
+template <class Real> FIBERSPH_INL Vec3<Real> symplectic_correct_vel(Vec3<Real> velpre, Vec3<Real> ace, double dt) {
+  return velpre + Real(dt) * ace;
+}
+
 // Corrector for fluid: dpos is relative to the predicted position.
 template <class Real>
 FIBERSPH_INL FluidUpdate<Real> symplectic_correct(Vec3<Real> velpre, Real rhopre, Real rho_half, Vec3<Real> ace,
                                                   Real arho, double dt) {
-  const Vec3<Real> v = velpre + Real(dt) * ace;
+  const Vec3<Real> v = symplectic_correct_vel(velpre, ace, dt);
   return {symplectic_correct_dpos(v, dt), v, symplectic_correct_rho(rhopre, rho_half, arho, dt)};
 }
 

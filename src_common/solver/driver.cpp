@@ -134,7 +134,7 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
     approx.push_back("cflnumber " + num_text(s.cfl) + " above " + num_text(kCflAccurateMax) +
                      ": stable, but the time-step error grows fast there (dam break: 40 times the front error of 0.8 at 0.9)");
   if (s.params.step_algorithm == 2 && s.params.symplectic_sorts == 1)
-    j["symplectic_sorts"] = {{"setting", 1}, {"skin_m", s.cell_skin()}, {"predictors_with_kept_cells", c.cells_kept},
+    j["symplectic_sorts"] = {{"setting", 1}, {"skin_m", e.cell_skin()}, {"predictors_with_kept_cells", c.cells_kept},
                              {"sorted_for_the_skin", c.skin_sorts}};
   if (s.params.visco_implicit) {
     const Parameters& p = s.params;

@@ -46,6 +46,7 @@ class Engine {
   virtual double fluid_kinetic_energy() = 0;  // J, over the fluid particles kept
   virtual double bytes_per_particle() const = 0;
   virtual int cell_reach() const = 0;  // cells scanned on each side (cells of 2h / reach)
+  virtual double cell_skin() const = 0;  // the grid's skin (SymplecticSorts 1 keeps cells within it; 0: none)
   // The dt the next Symplectic step starts from (computed by the last one): a snapshot keeps it for
   // resuming bit for bit. Verlet picks each dt from its own step: then the case's DtIni.
   virtual double next_dt() const = 0;

@@ -120,7 +120,7 @@ template <class Real> struct CorrectedSpeed2 {
   double dt;
   FIBERSPH_INL Real operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) return Real(0);
-    const Real v2 = norm2(a.velpre[i] + Real(dt) * a.ace[i]);
+    const Real v2 = norm2(symplectic_correct_vel(a.velpre[i], a.ace[i], dt));
     return v2 >= Real(0) ? v2 : Real(INFINITY);  // NaN: no bound (the check then excludes it)
   }
 };
