@@ -70,15 +70,20 @@ __device__ inline void copy_element(const std::uint8_t* s, std::uint8_t* d, unsi
     for (unsigned b = 0; b < size; ++b) d[b] = s[b];
   }
 }
-template <bool Gather> __global__ void move_group_kernel(unsigned n, const unsigned* perm, GatherGroup g) {
+// One array of the group a row of blocks (blockIdx.y): uniform control flow in a block. The gather
+// reads element perm[i]; the copy back is one contiguous range, moved in 16-byte words.
+__global__ void gather_group_kernel(unsigned n, const unsigned* perm, GatherGroup g) {
+  const GatherItem& it = g.item[blockIdx.y];
   const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  const std::size_t from = Gather ? perm[i] : i;
-  for (int k = 0; k < g.count; ++k) {
-    const GatherItem& it = g.item[k];
-    if (Gather) copy_element(it.data + from * it.size, it.tmp + std::size_t(i) * it.size, it.size);
-    else copy_element(it.tmp + std::size_t(i) * it.size, it.data + std::size_t(i) * it.size, it.size);
-  }
+  if (i < n) copy_element(it.data + std::size_t(perm[i]) * it.size, it.tmp + std::size_t(i) * it.size, it.size);
+}
+__global__ void copy_back_group_kernel(unsigned n, GatherGroup g) {
+  const GatherItem& it = g.item[blockIdx.y];
+  const std::size_t bytes = std::size_t(n) * it.size, words = bytes / 16;
+  const std::size_t first = std::size_t(blockIdx.x) * blockDim.x + threadIdx.x, stride = std::size_t(gridDim.x) * blockDim.x;
+  for (std::size_t w = first; w < words; w += stride)
+    reinterpret_cast<uint4*>(it.data)[w] = reinterpret_cast<const uint4*>(it.tmp)[w];
+  if (first < bytes % 16) it.data[words * 16 + first] = it.tmp[words * 16 + first];
 }
 
 // Cell key per particle (excluded ones sort past the last cell) and counts of exclusions.
@@ -452,9 +457,10 @@ template <class Real> class GpuEngine final : public Engine {
     std::size_t used = 0;
     const auto flush = [&] {
       if (g.count == 0) return;
-      move_group_kernel<true><<<blocks_for(n), kBlock>>>(n, perm, g);
+      const dim3 blocks(blocks_for(n), unsigned(g.count));
+      gather_group_kernel<<<blocks, kBlock>>>(n, perm, g);
       FSPH_CUDA_LAUNCH();
-      move_group_kernel<false><<<blocks_for(n), kBlock>>>(n, perm, g);
+      copy_back_group_kernel<<<blocks, kBlock>>>(n, g);
       FSPH_CUDA_LAUNCH();
       g.count = 0;
       used = 0;
