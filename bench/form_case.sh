@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # form_case.sh FORM DIR: writes the 3-D dam break in one of the two formulations of issue 3's
-# targets (verlet_cubic, symplectic_wendland) to DIR and prints its path; symplectic_wendland_sort1
-# is the latter with one cell sort a step (SymplecticSorts 1; DualSPHysics sorts twice, as the default 2).
+# targets (verlet_cubic, symplectic_wendland) to DIR and prints its path. symplectic_wendland sorts
+# twice a step as DualSPHysics does (SymplecticSorts 2), symplectic_wendland_sort1 once (the predictor
+# keeps its cells within a skin: the same pairs); both named, so neither form rests on the default.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case $1 in
   verlet_cubic) alg=1 kern=1 ;;
-  symplectic_wendland) alg=2 kern=2 ;;
+  symplectic_wendland) alg=2 kern=2 sorts=2 ;;
   symplectic_wendland_sort1) alg=2 kern=2 sorts=1 ;;
   *) echo "form_case.sh: unknown form '$1' (verlet_cubic, symplectic_wendland, symplectic_wendland_sort1)" >&2; exit 2 ;;
 esac

@@ -8,6 +8,8 @@ particles sorted by cell as the engines sort them. For warps of 32 consecutive i
 - pairs: in-support pairs the warp runs the pair body for in lockstep when the buffer is handed over
   after every row, and after every plane of rows; and the mean a thread really has.
 - the same with the buffer handed over when a warp vote says some lane holds more than T (VOTES);
+- grouped: the buffer handed over after every GROUPS consecutive rows of a plane (an entry would then
+  carry which of its group's rows it came from);
 - pooled: the warp's pairs of a row (of a plane) shared out over its 32 lanes, ceil(sum / 32) pair
   bodies, as lanes that run one another's pairs would (their i-side loads and sums not counted);
 - ring (built in session 21 and dropped: 21 % slower on an H100, gpu_register_cap.md): a ring of C
@@ -27,6 +29,7 @@ H, S = np.sqrt(3.0), 2 * np.sqrt(3.0)
 # fills mid-row hands its B over alone (counted as B pair bodies for the whole warp).
 VOTES = [(32, 8), (32, 12), (32, 16), (48, 16), (48, 24), (64, 32)]
 RINGS = [16, 32, 64]
+GROUPS = [2, 3]
 
 
 def ring_runs(rows, cap):
@@ -74,7 +77,8 @@ def model(reach, warps, n=36):
         return 0.0 if d == 0 else (d * cs - r if d > 0 else r - (d + 1) * cs)
 
     nv = len(VOTES)  # scan full, scan cut, pairs per-row flush, per-plane flush, mean pairs, VOTES, pooled x2, RINGS
-    tot = np.zeros(7 + nv + len(RINGS))
+    ng = len(GROUPS)
+    tot = np.zeros(7 + nv + len(RINGS) + ng)
     for w in range(0, len(inner), 32):
         ws = inner[w: w + 32]
         lane_rows = []
@@ -107,7 +111,8 @@ def model(reach, warps, n=36):
             tot[3] += plane.max()
             tot[5:5 + nv] += [voted_flush(rows, b, t) for b, t in VOTES]
             tot[6 + nv] += -(-int(plane.sum()) // 32)
-        tot[7 + nv:] += [ring_runs(lane_rows, c) for c in RINGS]
+            tot[7 + nv + len(RINGS):] += [sum(int(sum(rows[s:s + k]).max()) for s in range(0, len(rows), k)) for k in GROUPS]
+        tot[7 + nv:7 + nv + len(RINGS)] += [ring_runs(lane_rows, c) for c in RINGS]
     return tot / (len(inner) // 32)
 
 
@@ -115,7 +120,8 @@ if __name__ == "__main__":
     warps = int(sys.argv[1]) if len(sys.argv) > 1 else 150
     votes = ",".join(f"pairs_vote_b{b}_t{t}" for b, t in VOTES)
     print(f"reach,cell_over_h,scan_whole_rows,scan_cut_rows,pairs_flush_per_row,pairs_flush_per_plane,pairs_mean,{votes},"
-          "pairs_pooled_per_row,pairs_pooled_per_plane," + ",".join(f"pairs_ring_{c}" for c in RINGS))
+          "pairs_pooled_per_row,pairs_pooled_per_plane," + ",".join(f"pairs_ring_{c}" for c in RINGS) + ","
+          + ",".join(f"pairs_flush_per_{k}_rows" for k in GROUPS))
     for reach in (2, 3):
         r = model(reach, warps)
         print(f"{reach},{2 / reach:.3f}," + ",".join(f"{x:.0f}" for x in r))
