@@ -34,6 +34,8 @@ template <class T> void gather(std::vector<T>& v, const std::vector<unsigned>& p
 
 template <class T> T* ptr(std::vector<T>& v) { return v.empty() ? nullptr : v.data(); }
 
+template <class F, class... V> void for_nonempty(F&& f, V&... v) { ((v.empty() ? void() : f(v)), ...); }
+
 template <class Real> class CpuEngine final : public Engine {
  public:
   CpuEngine(const SimSetup& s, const EngineOptions& o) : s_(s), stepper_(s_, *this) {
@@ -184,7 +186,8 @@ template <class Real> class CpuEngine final : public Engine {
     return std::size_t(std::count_if(excl_.begin(), excl_.end(), [](std::uint8_t e) { return e != kKeep; }));
   }
   // Counting sort by cell (stable), dropping excluded particles; rebuilds the cell ranges.
-  void sort_cells() {
+  // carry_start false: the Symplectic start-of-step arrays are only resized (SaveStart refills them).
+  void sort_cells(bool carry_start) {
     const double t0 = prof_.on() ? wall_now() : 0;
     const std::size_t n = pos_.size();
     const unsigned nc = grid_.ncells();
@@ -218,13 +221,16 @@ template <class Real> class CpuEngine final : public Engine {
     gather(excl_, perm_, tmp_u8_);
     gather(velm1_, perm_, tmp_vel_);
     gather(rhom1_, perm_, tmp_real_);
-    // Symplectic start-of-step arrays are (re)filled after the first sort of a step, but the
-    // second sort (before the corrector) must carry them along.
-    gather(velpre_, perm_, tmp_vel_);
-    gather(rhopre_, perm_, tmp_real_);
     gather(orient_, perm_, tmp_orient_);  // empty (skipped) without fibres
     gather(orientm1_, perm_, tmp_orient_);
-    gather(orientpre_, perm_, tmp_orient_);
+    // The Symplectic start-of-step arrays: the sort before the corrector carries them along.
+    if (carry_start) {
+      gather(velpre_, perm_, tmp_vel_);
+      gather(rhopre_, perm_, tmp_real_);
+      gather(orientpre_, perm_, tmp_orient_);
+    } else {
+      for_nonempty([&](auto& v) { v.resize(nkeep); }, velpre_, rhopre_, orientpre_);
+    }
     gather(kv_av_, perm_, tmp_vel_);  // implicit viscosity only (else empty)
     resize_rates(nkeep);
     if (prof_.on()) prof_.add("sort_cells", wall_now() - t0);

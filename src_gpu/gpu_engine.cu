@@ -307,7 +307,7 @@ template <class Real> class GpuEngine final : public Engine {
   // Radix sort by cell key. The sort's inputs, the sorted keys (read only by the cell starts) and
   // CUB's temporary storage live in the scratch buffer that the gathers reuse afterwards, and the
   // transients after them (place_transients), so sorting costs only the permutation.
-  void sort_cells() {
+  void sort_cells(bool carry_start) {
     double t0 = prof_start();
     const unsigned n = n_, nc = grid_.ncells();
     perm_.resize(n);
@@ -365,7 +365,7 @@ template <class Real> class GpuEngine final : public Engine {
     }
     nfluid_ -= removed;
     const unsigned nkeep = n - removed;
-    gather_state(perm_.data(), nkeep);
+    gather_state(perm_.data(), nkeep, carry_start);
     n_ = nkeep;
     resize_rates(nkeep);
     for (auto& p : pending_) p = 0;
@@ -445,14 +445,17 @@ template <class Real> class GpuEngine final : public Engine {
     reserve_scratch(0, n);
     lay_out_transients(n, scratch_.data(), &tr_);
   }
-  // Every per-particle state array (empty ones skipped: fibres, the Symplectic and implicit ones).
+  // Every per-particle state array (empty ones skipped: fibres, the Symplectic and implicit ones);
+  // f(array, start): start marks the Symplectic start-of-step arrays, which SaveStart rewrites.
   template <class F> void for_each_state_array(F&& f) {
-    f(pos_), f(velrho_), f(kind_), f(mk_), f(idp_), f(excl_), f(velm1_), f(rhom1_), f(velpre_), f(rhopre_);
-    f(orient_), f(orientm1_), f(orientpre_), f(kv_av_);
+    f(pos_, false), f(velrho_, false), f(kind_, false), f(mk_, false), f(idp_, false), f(excl_, false);
+    f(velm1_, false), f(rhom1_, false), f(velpre_, true), f(rhopre_, true);
+    f(orient_, false), f(orientm1_, false), f(orientpre_, true), f(kv_av_, false);
   }
   // Sorted copies through the scratch buffer, written back in place (the arrays keep their storage),
   // as many arrays a launch as the buffer holds: two launches a group instead of two an array.
-  void gather_state(const unsigned* perm, unsigned n) {
+  // carry_start false: the start-of-step arrays are only resized.
+  void gather_state(const unsigned* perm, unsigned n, bool carry_start) {
     GatherGroup g;
     std::size_t used = 0;
     const auto flush = [&] {
@@ -466,15 +469,15 @@ template <class Real> class GpuEngine final : public Engine {
       used = 0;
     };
     if (n)
-      for_each_state_array([&](auto& v) {
-        if (v.empty()) return;
+      for_each_state_array([&](auto& v, bool start) {
+        if (v.empty() || (start && !carry_start)) return;
         const std::size_t bytes = align_up(std::size_t(n) * sizeof(*v.data()));
         if (g.count == kGatherMax || used + bytes > scratch_.size()) flush();
         g.item[g.count++] = {reinterpret_cast<std::uint8_t*>(v.data()), scratch_.data() + used, unsigned(sizeof(*v.data()))};
         used += bytes;
       });
     flush();
-    for_each_state_array([&](auto& v) {
+    for_each_state_array([&](auto& v, bool) {
       if (!v.empty()) v.resize(n);  // n never exceeds the old size: no reallocation
     });
   }

@@ -1,10 +1,12 @@
 // One time step (Verlet or Symplectic, PHYSICS.md section 1) as a sequence of loop bodies,
 // written once for both engines. The Backend owns the arrays and provides:
 //   StateArrays<Real> arrays();            current pointers and count
-//   void sort_cells();                     sort by cell, drop excluded particles, rebuild ranges;
+//   void sort_cells(bool carry_start);     sort by cell, drop excluded particles, rebuild ranges;
 //                                          it may move and clobber pc, press, ace, arho and viscdt (the
 //                                          GPU keeps them in its sort's scratch): write them after a sort
-//                                          before reading them, and fetch arrays() again
+//                                          before reading them, and fetch arrays() again; carry_start
+//                                          false leaves the Symplectic start-of-step arrays (velpre,
+//                                          rhopre, orientpre) unsorted, for SaveStart rewrites them
 //   std::size_t pending_excluded();        particles flagged since the last sort
 //   CellGrid grid(); const unsigned* cell_begin(); const unsigned* cell_end();
 //   template <class F> void for_each(unsigned n, const F& body);   body(i) for i < n, in parallel
@@ -184,13 +186,15 @@ template <class Real, class Backend> class Stepper {
     return sort_once() && (p[0] || p[1] || p[2]);
   }
 
-  // Sort into cells; single precision then rebuilds the cell-relative positions.
-  void sort() {
+  // Sort into cells; single precision then rebuilds the cell-relative positions. A sort at the
+  // start of a Symplectic step (step_start) leaves the start-of-step arrays behind: SaveStart
+  // overwrites them before anything reads them (a quarter of the gathered bytes).
+  void sort(bool step_start = false) {
     if (wrap_deferred()) {  // the periodic wrap that check() left for now
       const StateArrays<Real> a = b_.arrays();
       b_.for_each(a.n, WrapBody<Real>{a, s_.domain});
     }
-    b_.sort_cells();
+    b_.sort_cells(!step_start);
     sorted_ = true;
     cells_kept_ = false;
     moved_ = INFINITY;  // until the corrector bounds its move: keeping needs that bound
@@ -204,10 +208,10 @@ template <class Real, class Backend> class Stepper {
   // corrector moved no particle further than the skin. A step with particles flagged for exclusion
   // sorts instead: they must leave before they interact.
   void sort_or_keep_cells() {
-    if (!sort_once() || !sorted_ || b_.pending_excluded() != 0) return sort();
+    if (!sort_once() || !sorted_ || b_.pending_excluded() != 0) return sort(true);
     if (!(moved_ <= b_.grid().skin)) {  // also a NaN speed, and a grid without a skin
       if (b_.grid().skin > 0) ++c_.skin_sorts;
-      return sort();
+      return sort(true);
     }
     if constexpr (sizeof(Real) == sizeof(float)) {
       const StateArrays<Real> a = b_.arrays();
