@@ -23,8 +23,10 @@ std::string cpu_model() {
   return "unknown CPU";
 }
 
-template <class T> void gather(std::vector<T>& v, const std::vector<unsigned>& perm, std::vector<T>& tmp) {
+// carry false: v's contents are dead (rewritten before read), so only its count follows the sort.
+template <class T> void gather(std::vector<T>& v, const std::vector<unsigned>& perm, std::vector<T>& tmp, bool carry = true) {
   if (v.empty()) return;
+  if (!carry) return v.resize(perm.size());
   tmp.resize(perm.size());
   const long n = long(perm.size());
 #pragma omp parallel for schedule(static)
@@ -33,8 +35,6 @@ template <class T> void gather(std::vector<T>& v, const std::vector<unsigned>& p
 }
 
 template <class T> T* ptr(std::vector<T>& v) { return v.empty() ? nullptr : v.data(); }
-
-template <class F, class... V> void for_nonempty(F&& f, V&... v) { ((v.empty() ? void() : f(v)), ...); }
 
 template <class Real> class CpuEngine final : public Engine {
  public:
@@ -224,13 +224,9 @@ template <class Real> class CpuEngine final : public Engine {
     gather(orient_, perm_, tmp_orient_);  // empty (skipped) without fibres
     gather(orientm1_, perm_, tmp_orient_);
     // The Symplectic start-of-step arrays: the sort before the corrector carries them along.
-    if (carry_start) {
-      gather(velpre_, perm_, tmp_vel_);
-      gather(rhopre_, perm_, tmp_real_);
-      gather(orientpre_, perm_, tmp_orient_);
-    } else {
-      for_nonempty([&](auto& v) { v.resize(nkeep); }, velpre_, rhopre_, orientpre_);
-    }
+    gather(velpre_, perm_, tmp_vel_, carry_start);
+    gather(rhopre_, perm_, tmp_real_, carry_start);
+    gather(orientpre_, perm_, tmp_orient_, carry_start);
     gather(kv_av_, perm_, tmp_vel_);  // implicit viscosity only (else empty)
     resize_rates(nkeep);
     if (prof_.on()) prof_.add("sort_cells", wall_now() - t0);
