@@ -29,6 +29,13 @@ sort1_cases() {
     grep -q SymplecticSorts "/tmp/sort1/${c}_sort1_Def.xml" && echo "/tmp/sort1/${c}_sort1_Def.xml"
   done
 }
+# The device's own arithmetic checks (tests/gpu: fsph_gpu_tests, copied by bench/prepare_device.sh).
+math() {
+  for b in ${MATH_BINS:-.devbin}; do
+    echo "math $b: $("$b/fsph_gpu_tests" --gtest_brief=1 > "$O/math_$(basename "$b").txt" 2>&1 && echo pass || echo FAIL) (t=$SECONDS s)"
+    grep -E "Failure|first failing|Expected|Which is" "$O/math_$(basename "$b").txt" | head
+  done
+}
 parity() {
   for r in ${REACHES-default}; do
     env=() && [ "$r" = default ] || env=(FIBERSPH_CELL_REACH="$r")

@@ -8,7 +8,7 @@ S=/tmp/devpack_stage && rm -rf "$S" && mkdir -p "$S"
 for d in "$@"; do
   [ -x "$d/fibersph" ] || { echo "pack_devbins.sh: $d/fibersph missing" >&2; exit 1; }
   cp -r "$d" "$S/$(basename "$d")"
-  strip "$S/$(basename "$d")"/fibersph*
+  for b in "$S/$(basename "$d")"/fibersph* "$S/$(basename "$d")"/fsph_gpu_tests; do [ ! -f "$b" ] || strip "$b"; done
 done
 # Written aside and renamed: a device call made meanwhile carries the previous pack whole.
 P=${PACK:-.devpack.tgz}  # PACK=.devpack_NAME.tgz: a second pack beside the full one

@@ -1,28 +1,31 @@
 #!/usr/bin/env bash
-# Everything bench/gpu_pending.sh times, built here and packed in one go (a new checkout has none
-# of it; about 15 minutes on 2 cores): .devbin (this checkout, bench/prepare_device.sh), the two
-# baselines .devbin_old (10252e6, before the neighbour cut) and .devbin_cut (af8cd85, the cut before
-# the pair-body divisions), every variant of bench/pair_variants.txt and bench/diag_variants.txt
-# (bench/build_variants.sh), the patched variants of bench/patches/, then .devpack.tgz
+# Everything bench/gpu_call.sh needs, built here and packed in one go (a new checkout has none of it;
+# a few minutes a build on 2 cores): .devbin (this checkout, bench/prepare_device.sh), the baselines
+# of BASELINES (label:commit[:patch], the patch a path inside that commit, applied before building),
+# the patched variants of bench/patches/ on HEAD, the flag variants of bench/pair_variants.txt and
+# bench/diag_variants.txt named in LABELS (none by default; bench/build_variants.sh), then .devpack.tgz
 # (bench/pack_devbins.sh, about 4.4 MB a build).
-# This checkout and the variants are rebuilt every time (incremental builds: seconds when nothing
-# changed), so none is stale; the baselines, fixed commits, are kept once built (FORCE=1 rebuilds them).
-# LABELS limits the variants built and packed.
-#   bench/prepare_all_devbins.sh            then carry .devpack.tgz to bench/gpu_pending.sh
+# Baselines, fixed commits, are kept once built (FORCE=1 rebuilds them); the rest is rebuilt every time
+# (incremental: seconds when nothing changed), so none is stale.
+# Default baselines: base = a3b03e8 (session 21's build, timed on an H100 and an H200), gather = a380481
+# with its gather_groups.patch (parity 42 of 42 and timed on an H200 in session 23: the same-bits reference).
+#   bench/prepare_all_devbins.sh            then carry .devpack.tgz to bench/gpu_call.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 force=${FORCE:-0}
 bench/prepare_device.sh > /tmp/prepare_device.log
-for spec in old:10252e6 cut:af8cd85; do
-  label=${spec%%:*} commit=${spec#*:}
+baselines=()
+for spec in ${BASELINES:-base:a3b03e8 gather:a380481:bench/patches/gather_groups.patch}; do
+  IFS=: read -r label commit patch <<< "$spec"
+  baselines+=(".devbin_$label")
   [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] || continue
   wt=/tmp/fsph_wt_$label
   git worktree remove -f "$wt" 2> /dev/null || rm -rf "$wt"
-  git worktree add -f "$wt" "$commit" > /dev/null
-  (cd "$wt" && bench/prepare_device.sh > "/tmp/prepare_device_$label.log")
+  git worktree add -f --detach "$wt" "$commit" > /dev/null
+  (cd "$wt" && { [ -z "$patch" ] || git apply "$patch"; } && bench/prepare_device.sh > "/tmp/prepare_device_$label.log")
   rm -rf ".devbin_$label" && cp -r "$wt/.devbin" ".devbin_$label"
   git worktree remove -f "$wt"
-  echo "$label ($commit): .devbin_$label"
+  echo "$label ($commit${patch:+ + $patch}): .devbin_$label"
 done
 # Variants that change more than flags: bench/patches/NAME.patch on this checkout's HEAD, in a
 # temporary worktree, as .devbin_NAME (kept while HEAD is the commit it was built on, .devbin_NAME/head).
@@ -43,9 +46,9 @@ done
 specs=() packed=()
 while IFS= read -r line; do
   label=${line%%:*}
-  [ -n "${LABELS:-}" ] && ! grep -qw "$label" <<< "$LABELS" && continue
+  grep -qw "$label" <<< "${LABELS:-}" || continue
   specs+=("$line")
   packed+=(".devbin_$label")
 done < <(grep -hv '^#' bench/pair_variants.txt bench/diag_variants.txt)
-[ ${#specs[@]} -eq 0 ] || bench/build_variants.sh "${specs[@]}"  # none given, it would build them all
-bench/pack_devbins.sh .devbin .devbin_old .devbin_cut "${packed[@]}" "${patched[@]}"
+[ ${#specs[@]} -eq 0 ] || bench/build_variants.sh "${specs[@]}"
+bench/pack_devbins.sh .devbin "${baselines[@]}" "${patched[@]}" "${packed[@]}"

@@ -23,5 +23,14 @@ if(VALID_SRC)
   gtest_discover_tests(fsph_validation_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
 endif()
 
+# Device checks of the GPU's own arithmetic (skipped where no GPU is present; CI only compiles them).
+if(FIBERSPH_HAVE_CUDA)
+  file(GLOB GPU_TEST_SRC CONFIGURE_DEPENDS gpu/*.cu)
+  add_executable(fsph_gpu_tests ${GPU_TEST_SRC})
+  target_include_directories(fsph_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/src_common)
+  target_link_libraries(fsph_gpu_tests PRIVATE GTest::gtest_main)
+  gtest_discover_tests(fsph_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+endif()
+
 # Post-processing scripts run end to end (ParaView rendering).
 add_subdirectory(tools)

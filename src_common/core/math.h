@@ -6,6 +6,35 @@
 namespace fsph {
 FIBERSPH_INL float  fsqrt(float x)  { return sqrtf(x); }
 FIBERSPH_INL double fsqrt(double x) { return sqrt(x); }
+// A pair's distance and its one reciprocal (interaction.h). On the GPU these are the fast paths
+// nvcc emits for IEEE sqrtf and 1/x (MUFU and one correction), without the range test and branch
+// to the slow path that a pair's inputs never take: the same bits on the domain below, about 9
+// instructions less a pair (sm_90).
+// pair_sqrt(x): x a squared distance in support, finite and >= 0. Below 2^-100 (a distance
+// under 1e-15 of any unit) it gives 0 on both engines: the pair is coincident.
+FIBERSPH_INL float pair_sqrt(float x) {
+#ifdef __CUDA_ARCH__
+  float s;
+  asm("rsqrt.approx.ftz.f32 %0, %1;" : "=f"(s) : "f"(x));
+  const float y = __fmul_rn(x, s), r = __fmaf_rn(__fmaf_rn(-y, y, x), __fmul_rn(s, 0.5f), y);
+#else
+  const float r = sqrtf(x);
+#endif
+  return x < 0x1p-100f ? 0.f : r;
+}
+// pair_rcp(x): x normal and finite (a pair's (r^2 + eta^2) (rho_a + rho_b) r >= eta^2 > 0);
+// a non-finite x gives NaN on the GPU (1/inf is 0 in IEEE): that pair's particle is excluded either way.
+FIBERSPH_INL float pair_rcp(float x) {
+#ifdef __CUDA_ARCH__
+  float r;
+  asm("rcp.approx.ftz.f32 %0, %1;" : "=f"(r) : "f"(x));
+  return __fmaf_rn(r, __fmaf_rn(-x, r, 1.f), r);
+#else
+  return 1.f / x;
+#endif
+}
+FIBERSPH_INL double pair_sqrt(double x) { return sqrt(x); }
+FIBERSPH_INL double pair_rcp(double x) { return 1.0 / x; }
 FIBERSPH_INL float  fpow(float x, float y)   { return powf(x, y); }
 FIBERSPH_INL double fpow(double x, double y) { return pow(x, y); }
 FIBERSPH_INL float  fexp(float x)  { return expf(x); }

@@ -53,9 +53,10 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     const VelRho<Real> qj = v.velrho[j];  // with pc[j] (kind, distance) and press[j]: all this pair loads
     const Real r2 = Real(r2d);
     const Vec3<Real> dx = vcast<Real>(dxd);
-    const Real r = fsqrt(r2);
+    const Real r = pair_sqrt(r2);
     [[maybe_unused]] const Real rhoj = qj.rho;  // not every form reads it
-    // One IEEE division a pair (the costliest arithmetic of the pair, on the GPU as on the CPU) for
+    // One IEEE reciprocal a pair (the costliest arithmetic of the pair with the distance's square
+    // root; both by math.h's pair_ forms, the IEEE bits without the GPU's slow-path branch) for
     // all its reciprocals: 1/(r^2 + eta^2), with artificial viscosity 1/rhobar as well, with the cubic
     // kernel 1/r (coincident particles, r = 0, have fac = 0: 1 stands in). 1/rho_b is stored per particle.
     // A wall particle never reads 1/rhobar: its densities stay out, so a neighbour's non-finite
@@ -63,7 +64,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     constexpr bool kAv = Visco == kViscoArtificial, kInvR = Kernel::kUsesInvR;
     const Real r2e = r2 + p.eta2;
     const Real rsum = kAv && fluid_i ? rhoi + rhoj : Real(1), rr = kInvR && r > Real(0) ? r : Real(1);
-    const Real rec = Real(1) / (r2e * rsum * rr);
+    const Real rec = pair_rcp(r2e * rsum * rr);
     const Real q_av = rec * rr;  // 1/((r^2 + eta^2)(rho_a + rho_b)), or 1/(r^2 + eta^2) without AV
     const Real inv_r2e = q_av * rsum;
     // 1/r formed before the kernel's branch on q: 3 fewer sm_90 instructions in the pair than inside it.
