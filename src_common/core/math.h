@@ -47,6 +47,22 @@ FIBERSPH_INL float  ffloor(float x)  { return floorf(x); }
 FIBERSPH_INL double ffloor(double x) { return floor(x); }
 template <class T> FIBERSPH_INL T fmin2(T a, T b) { return a < b ? a : b; }
 template <class T> FIBERSPH_INL T fmax2(T a, T b) { return a > b ? a : b; }
+// A running maximum a, never NaN (it starts finite): a NaN b leaves it as it is, on both engines
+// (one FMNMX on the GPU where fmax2 takes a compare and a select).
+FIBERSPH_INL float fmax_run(float a, float b) {
+#ifdef __CUDA_ARCH__
+  return fmaxf(a, b);
+#else
+  return b > a ? b : a;
+#endif
+}
+FIBERSPH_INL double fmax_run(double a, double b) {
+#ifdef __CUDA_ARCH__
+  return fmax(a, b);
+#else
+  return b > a ? b : a;
+#endif
+}
 template <class T> FIBERSPH_INL bool ffinite(T x) { return x == x && x - x == T(0); }
 // (1 + x)^a - 1. In float, |x| < 1e-2 (the hydrostatic term of density diffusion: x ~ 1e-3)
 // takes the binomial series to x^5, within float rounding of powf and several times cheaper;

@@ -79,7 +79,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
     const Real mf = mj * fac;
     arho += mf * dvdx;
     const Real dot_rr2 = dvdx * inv_r2e;
-    viscdt = fmax2(viscdt, fabsr(dot_rr2));  // times h once at the end: the same bits, h > 0
+    viscdt = fmax_run(viscdt, fabsr(dot_rr2));  // times h once at the end: the same bits, h > 0
     if (!fluid_i) return;
     const PressInv<Real> ppj = v.press[j];
     const Real inv_rhoj = ppj.inv_rho;
