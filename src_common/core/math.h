@@ -64,16 +64,27 @@ FIBERSPH_INL double fmax_run(double a, double b) {
 #endif
 }
 template <class T> FIBERSPH_INL bool ffinite(T x) { return x == x && x - x == T(0); }
-// (1 + x)^a - 1. In float, |x| < 1e-2 (the hydrostatic term of density diffusion: x ~ 1e-3)
-// takes the binomial series to x^5, within float rounding of powf and several times cheaper;
-// double always calls pow.
-FIBERSPH_INL float fpow1pm1(float x, float a) {
-  if (fabsf(x) < 1e-2f) {
+// (1 + x)^a - 1 for one a (the hydrostatic term of density diffusion: x ~ 1e-3). In float,
+// |x| < 1e-2 takes the binomial series to x^5, within float rounding of the exact value and several
+// times cheaper than powf; its coefficients are formed once (make), so a pair loads them instead
+// of forming them again (sm_90: one instruction less on a pair's path, 2-4 registers less). Double
+// always calls pow.
+template <class Real> struct Pow1pm1;
+template <> struct Pow1pm1<float> {
+  float a, c2, c3, c4, c5;
+  FIBERSPH_INL static Pow1pm1 make(float a) {
     const float c2 = a * (a - 1) / 2, c3 = c2 * (a - 2) / 3, c4 = c3 * (a - 3) / 4, c5 = c4 * (a - 4) / 5;
-    return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5))));
+    return {a, c2, c3, c4, c5};
   }
-  return powf(1 + x, a) - 1;
-}
-FIBERSPH_INL double fpow1pm1(double x, double a) { return pow(1 + x, a) - 1; }
+  FIBERSPH_INL float operator()(float x) const {
+    if (fabsf(x) < 1e-2f) return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5))));
+    return powf(1 + x, a) - 1;
+  }
+};
+template <> struct Pow1pm1<double> {
+  double a;
+  FIBERSPH_INL static Pow1pm1 make(double a) { return {a}; }
+  FIBERSPH_INL double operator()(double x) const { return pow(1 + x, a) - 1; }
+};
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace fsph

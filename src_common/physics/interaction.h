@@ -114,7 +114,7 @@ FIBERSPH_INL InteractionResult<Real> interaction_forces(unsigned i, const Partic
       if (fluid_j || Ddt == kDdtFourtakasFull) {
         Real psi = rhoi - rhoj;
         if constexpr (Ddt == kDdtFourtakas || Ddt == kDdtFourtakasFull) {
-          psi -= p.eos.rho0 * fpow1pm1(dot(p.ddt_g, dx), Real(1) / p.eos.gamma);
+          psi -= p.eos.rho0 * p.ddt_root(dot(p.ddt_g, dx));
         }
         ddt += psi * fac * r2 * inv_r2e * (mj * inv_rhoj);
       }

@@ -62,6 +62,7 @@ template <class Real> struct SphParams {
   Real visco_bound;  // the same times ViscoBoundFactor, fluid-boundary
   Real ddt_coef;     // 2 delta h c0 (density diffusion)
   Vec3<Real> ddt_g;  // rho0 g / B: hydrostatic part of Fourtakas' diffusion
+  Pow1pm1<Real> ddt_root;  // (1 + x)^(1/gamma) - 1 of that hydrostatic density (core/math.h)
   Vec3<Real> gravity;
   PhaseTable<Real> nn;  // used by kViscoNnLaminar / kViscoNnStress only
   OrientTable<Real> orient;  // used by runs with fibres only

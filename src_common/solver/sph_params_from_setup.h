@@ -19,6 +19,7 @@ template <class Real> SphParams<Real> sph_params_from_setup(const SimSetup& s) {
   p.visco_bound = Real(s.params.visco * s.params.visco_bound_factor);
   p.ddt_coef = s.params.density_dt ? Real(2 * s.params.density_dt_value * s.h * s.c0) : Real(0);
   p.ddt_g = Vec3<Real>{Real(s.rho0 * s.gravity.x / s.b), Real(s.rho0 * s.gravity.y / s.b), Real(s.rho0 * s.gravity.z / s.b)};
+  p.ddt_root = Pow1pm1<Real>::make(Real(1) / p.eos.gamma);
   p.gravity = vcast<Real>(s.gravity);
   for (int m = 0; m < kMaxPhaseMk; ++m) p.nn.phase_of_mk[m] = -1;
   for (std::size_t i = 0; i < s.phases.size() && i < std::size_t(kMaxPhases); ++i) {

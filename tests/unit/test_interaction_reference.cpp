@@ -95,6 +95,7 @@ test::ParticleBlock cloud(double h, unsigned seed) {
   p.visco = kAlpha, p.visco_bound = kAlpha * kWall;
   p.ddt_coef = 2 * kDelta * h * kC0;
   p.ddt_g = {0, 0, kRho0 * kG / B};
+  p.ddt_root = Pow1pm1<double>::make(1 / kGamma);
   return b;
 }
 

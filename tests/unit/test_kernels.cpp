@@ -129,10 +129,10 @@ TEST(Eos, HydrostaticRootSeriesMatchesPow) {
     for (double x = -0.05; x <= 0.05; x += 1.3e-4) {
       const double exact = std::expm1(a * std::log1p(x));
       if (x == 0) continue;
-      const double e = std::abs(double(fpow1pm1(float(x), float(a))) - exact) / std::abs(exact);
+      const double e = std::abs(double(Pow1pm1<float>::make(float(a))(float(x))) - exact) / std::abs(exact);
       double& worst = std::abs(x) < 1e-2 ? worst_series : worst_pow;
       worst = std::max(worst, e);
-      EXPECT_EQ(fpow1pm1(x, a), std::pow(1 + x, a) - 1);
+      EXPECT_EQ(Pow1pm1<double>::make(a)(x), std::pow(1 + x, a) - 1);
     }
     EXPECT_LT(worst_series, 4e-7) << "a = " << a;  // a few float ulps of the result
     EXPECT_LT(worst_pow, 5e-5) << "a = " << a;     // powf(1 + x) - 1 cancels: 6e-8 / (a x)
