@@ -11,7 +11,8 @@ FIBERSPH_INL double fsqrt(double x) { return sqrt(x); }
 // to the slow path that a pair's inputs never take: the same bits on the domain below, about 9
 // instructions less a pair (sm_90).
 // pair_sqrt(x): x a squared distance in support, finite and >= 0. Below 2^-100 (a distance
-// under 1e-15 of any unit) it gives 0 on both engines: the pair is coincident.
+// under 1e-15 of any unit) it gives 0 on both engines: the pair is coincident (for the cubic
+// kernel, fac 0 where sqrtf's tiny r gave a large fac times a distance of 1e-15 or less).
 FIBERSPH_INL float pair_sqrt(float x) {
 #ifdef __CUDA_ARCH__
   float s;
@@ -22,8 +23,9 @@ FIBERSPH_INL float pair_sqrt(float x) {
 #endif
   return x < 0x1p-100f ? 0.f : r;
 }
-// pair_rcp(x): x normal and finite (a pair's (r^2 + eta^2) (rho_a + rho_b) r >= eta^2 > 0);
-// a non-finite x gives NaN on the GPU (1/inf is 0 in IEEE): that pair's particle is excluded either way.
+// pair_rcp(x): x and 1/x normal (a pair's (r^2 + eta^2) (rho_a + rho_b) r, r >= 2^-50 or 1: for any h
+// above about 1e-10 m and densities below 1e38); a non-finite x gives NaN on the GPU (1/inf is 0 in
+// IEEE), a density that the check rejects on both engines anyway.
 FIBERSPH_INL float pair_rcp(float x) {
 #ifdef __CUDA_ARCH__
   float r;

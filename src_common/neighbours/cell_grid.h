@@ -6,6 +6,8 @@
 // Periodic axes have an integer number of cells over the period; a neighbour found across
 // the period is shifted by it.
 #pragma once
+#include <type_traits>
+
 #include "core/hd.h"
 #include "core/vec3.h"
 #include "particles/particle_view.h"
@@ -202,15 +204,24 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   // Buffered, the candidates go in chunks no longer than the buffer's room, so it cannot fill inside
   // one: every candidate's index is stored and the count steps past those in support, no branch a
   // candidate (a row rarely has more than a chunk: the flush between chunks keeps the pairs' order).
+  // Only the particle's own row (its image's, across a period) can hold i: the other rows' chunks
+  // skip the test j != i (one instruction a candidate).
+  const auto chunk = [&](unsigned b, unsigned stop, unsigned base, float oy, float oz, auto own_row) {
+    for (unsigned j = b; j < stop; ++j) {
+      const Vec3<float> d = dist(pc[j], base, oy, oz);
+      buf[nbuf] = j;
+      const bool in = d.x * d.x + d.y * d.y + d.z * d.z < support2;
+      nbuf += decltype(own_row)::value ? in & (j != i) : in;
+    }
+  };
+  const unsigned own_row = ci - unsigned(c0[0]);
   const auto scan = [&](unsigned b, unsigned e, unsigned base, float oy, float oz, bool direct) {
     if (Buffered && !direct) {
+      const bool own = base - unsigned(c0[0]) == own_row;
       while (b < e) {
         const unsigned room = unsigned(kPairBuffer - nbuf), stop = e - b > room ? b + room : e;
-        for (unsigned j = b; j < stop; ++j) {
-          const Vec3<float> d = dist(pc[j], base, oy, oz);
-          buf[nbuf] = j;
-          nbuf += (d.x * d.x + d.y * d.y + d.z * d.z < support2) & (j != i);
-        }
+        if (own) chunk(b, stop, base, oy, oz, std::true_type{});
+        else chunk(b, stop, base, oy, oz, std::false_type{});
         b = stop;
         if (b < e) flush(base, oy, oz);
       }

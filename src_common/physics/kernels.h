@@ -56,10 +56,11 @@ template <class Real> struct WendlandKernel {
     return a * t * t * t * t * (Real(2) * q + Real(1));
   }
   // dW/dr = a/h * (-5 q (1 - q/2)^3), so fac = -5 a (1 - q/2)^3 / h^2: finite at r = 0.
+  // Beyond q = 2, t <= 0 is clamped to 0 (one max instead of a compare and a select): fac is then
+  // -0, which leaves every sum it enters as +0 would.
   template <class InvR> FIBERSPH_INL Real fac_with(Real r, const InvR&) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return Real(0);
-    const Real t = Real(1) - Real(0.5) * q;
+    const Real t = fmax_run(Real(0), Real(1) - Real(0.5) * q);
     return g * (t * t * t);
   }
   FIBERSPH_INL Real fac(Real r) const { return fac_with(r, [] { return Real(0); }); }

@@ -4,6 +4,8 @@
 #include <cuda_runtime.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/math.h"
 
 namespace {
@@ -58,21 +60,28 @@ TEST(GpuPairMath, SqrtAndReciprocalGiveTheIeeeBitsOnEveryFloatOfTheirDomain) {
   EXPECT_EQ(h.rcp_count, 0u) << "first failing pattern 0x" << std::hex << h.rcp_first;
 }
 
-// The sweep must see failures where there are some: outside its domain pair_rcp differs from IEEE
-// (1/inf is 0, pair_rcp(inf) NaN), so the same comparison there has to count them.
-__global__ void outside(unsigned* differs) {
-  const float inf = __uint_as_float(0x7f800000u);
-  *differs = __float_as_uint(fsph::pair_rcp(inf)) != __float_as_uint(1.f / inf);
+// The comparison must see failures where there are some, on the hardware (inputs from memory, so
+// ptxas cannot fold them): outside their domains pair_rcp(inf) is NaN where IEEE gives 0, and
+// pair_sqrt(1e-35) is 0 where sqrtf is not.
+__global__ void outside(const float* x, unsigned* differs) {
+  differs[0] = __float_as_uint(fsph::pair_rcp(x[0])) != __float_as_uint(1.f / x[0]);
+  differs[1] = __float_as_uint(fsph::pair_sqrt(x[1])) != __float_as_uint(sqrtf(x[1]));
 }
 
-TEST(GpuPairMath, TheComparisonSeesAReciprocalOutsideTheDomain) {
+TEST(GpuPairMath, TheComparisonSeesResultsOutsideTheDomain) {
   if (!have_gpu()) GTEST_SKIP() << "no CUDA device";
-  unsigned h = 0, *d = nullptr;
-  ASSERT_EQ(cudaMalloc(&d, sizeof h), cudaSuccess);
-  outside<<<1, 1>>>(d);
-  ASSERT_EQ(cudaMemcpy(&h, d, sizeof h, cudaMemcpyDeviceToHost), cudaSuccess);
+  const float in[2] = {std::numeric_limits<float>::infinity(), 1e-35f};
+  unsigned out[2] = {0, 0}, *d = nullptr;
+  float* x = nullptr;
+  ASSERT_EQ(cudaMalloc(&d, sizeof out), cudaSuccess);
+  ASSERT_EQ(cudaMalloc(&x, sizeof in), cudaSuccess);
+  ASSERT_EQ(cudaMemcpy(x, in, sizeof in, cudaMemcpyHostToDevice), cudaSuccess);
+  outside<<<1, 1>>>(x, d);
+  ASSERT_EQ(cudaMemcpy(out, d, sizeof out, cudaMemcpyDeviceToHost), cudaSuccess);
   cudaFree(d);
-  EXPECT_EQ(h, 1u);
+  cudaFree(x);
+  EXPECT_EQ(out[0], 1u) << "pair_rcp(inf)";
+  EXPECT_EQ(out[1], 1u) << "pair_sqrt(1e-35)";
 }
 
 }  // namespace
