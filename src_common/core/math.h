@@ -51,16 +51,10 @@ template <class T> FIBERSPH_INL T fmin2(T a, T b) { return a < b ? a : b; }
 template <class T> FIBERSPH_INL T fmax2(T a, T b) { return a > b ? a : b; }
 // A running maximum a, never NaN (it starts finite): a NaN b leaves it as it is, on both engines
 // (one FMNMX on the GPU where fmax2 takes a compare and a select).
-FIBERSPH_INL float fmax_run(float a, float b) {
+template <class T> FIBERSPH_INL T fmax_run(T a, T b) {
 #ifdef __CUDA_ARCH__
-  return fmaxf(a, b);
-#else
-  return b > a ? b : a;
-#endif
-}
-FIBERSPH_INL double fmax_run(double a, double b) {
-#ifdef __CUDA_ARCH__
-  return fmax(a, b);
+  if constexpr (sizeof(T) == sizeof(float)) return fmaxf(a, b);
+  else return fmax(a, b);
 #else
   return b > a ? b : a;
 #endif
