@@ -44,10 +44,11 @@ template <class Real> struct CubicKernel {
 template <class Real> struct WendlandKernel {
   static constexpr bool kUsesInvR = false;
   Real h, inv_h, a;
-  Real g;  // -5 a / h^2
+  Real g;           // -5 a / h^2
+  Real half_inv_h;  // inv_h / 2 exactly, so r * half_inv_h is q / 2 to the bit
   FIBERSPH_INL static WendlandKernel make(double h, int dim) {
     const double a = dim == 2 ? 7.0 / (4.0 * kPi * h * h) : 21.0 / (16.0 * kPi * h * h * h);
-    return {Real(h), Real(1.0 / h), Real(a), Real(-5.0 * a / (h * h))};
+    return {Real(h), Real(1.0 / h), Real(a), Real(-5.0 * a / (h * h)), Real(1.0 / h) * Real(0.5)};
   }
   FIBERSPH_INL Real w(Real r) const {
     const Real q = r * inv_h;
@@ -58,9 +59,10 @@ template <class Real> struct WendlandKernel {
   // dW/dr = a/h * (-5 q (1 - q/2)^3), so fac = -5 a (1 - q/2)^3 / h^2: finite at r = 0.
   // Beyond q = 2, t <= 0 is clamped to 0 (one max instead of a compare and a select): fac is then
   // -0, which leaves every sum it enters as +0 would.
+  // 1 - q/2 as 1 - r half_inv_h: the same bits as 1 - 0.5 (r inv_h) (halving is exact), without
+  // the register the constant 0.5 took on the GPU.
   template <class InvR> FIBERSPH_INL Real fac_with(Real r, const InvR&) const {
-    const Real q = r * inv_h;
-    const Real t = fmax_run(Real(0), Real(1) - Real(0.5) * q);
+    const Real t = fmax_run(Real(0), Real(1) - r * half_inv_h);
     return g * (t * t * t);
   }
   FIBERSPH_INL Real fac(Real r) const { return fac_with(r, [] { return Real(0); }); }
