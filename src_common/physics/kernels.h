@@ -31,13 +31,15 @@ template <class Real> struct CubicKernel {
   }
   // dW/dr = a/h * (-3 q + 2.25 q^2) for q < 1, a/h * (-0.75 (2-q)^2) otherwise; inside q < 1
   // the 1/r cancels (dW/dr / r = a/h^2 (-3 + 2.25 q)), which saves the pair a division.
-  // Alone, 1/r costs a division: only where q >= 1 asks for it.
+  // Alone, 1/r costs a division.
   FIBERSPH_INL Real fac(Real r) const { return fac_with(r, [r] { return Real(1) / r; }); }
+  // Both sides formed and selected (most pairs lie beyond q = 1 and need 1/r anyway): no branch and
+  // no convergence barrier in the GPU's pair body.
   template <class InvR> FIBERSPH_INL Real fac_with(Real r, const InvR& inv_r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2) || r <= Real(0)) return Real(0);
-    if (q < Real(1)) return g_in * (Real(-3) + Real(2.25) * q);
-    return g_out * (Real(-0.75) * (Real(2) - q) * (Real(2) - q)) * inv_r();
+    const Real in = g_in * (Real(-3) + Real(2.25) * q);
+    const Real out = g_out * (Real(-0.75) * (Real(2) - q) * (Real(2) - q)) * inv_r();
+    return q >= Real(2) || r <= Real(0) ? Real(0) : (q < Real(1) ? in : out);
   }
 };
 
