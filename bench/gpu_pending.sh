@@ -12,8 +12,8 @@
 #     plastic wall, through bench/plastic_wall_parity.sh, on .devbin;
 #  3. meanwhile (after the timings, which it would disturb), the slump runs of bench/slump_device.sh,
 #     then each run's shape at rest (bench/slump_profile.py) and its fluid positions.
-# Here, first: bench/prepare_all_devbins.sh (this checkout, .devbin_old, .devbin_cut and the variants,
-# packed into .devpack.tgz); carry .devpack.tgz, this script unpacks it. END (s, default 560): when the slump runs are stopped. PARITY=0: no parity stage. COARSE=0 FINE=0: no slump runs.
+# Here, first: BASELINES="old:10252e6 cut:af8cd85" LABELS="row48 r56" bench/prepare_all_devbins.sh (this checkout,
+# .devbin_old, .devbin_cut and the variants, packed into .devpack.tgz); carry .devpack.tgz, this script unpacks it. END (s, default 560): when the slump runs are stopped. PARITY=0: no parity stage. COARSE=0 FINE=0: no slump runs.
 set -u
 cd "$(dirname "$0")/.."
 [ -f .devpack.tgz ] && tar xzf .devpack.tgz

@@ -8,8 +8,8 @@ FIBERSPH_INL float  fsqrt(float x)  { return sqrtf(x); }
 FIBERSPH_INL double fsqrt(double x) { return sqrt(x); }
 // A pair's distance and its one reciprocal (interaction.h). On the GPU these are the fast paths
 // nvcc emits for IEEE sqrtf and 1/x (MUFU and one correction), without the range test and branch
-// to the slow path that a pair's inputs never take: the same bits on the domain below, about 9
-// instructions less a pair (sm_90).
+// to the slow path that a pair's inputs never take: the same bits on the domain below, 6
+// instructions less on a pair's path (sm_90).
 // pair_sqrt(x): x a squared distance in support, finite and >= 0. Below 2^-100 (a distance
 // under 1e-15 of any unit) it gives 0 on both engines: the pair is coincident (for the cubic
 // kernel, fac 0 where sqrtf's tiny r gave a large fac times a distance of 1e-15 or less).
