@@ -73,8 +73,12 @@ template <> struct Pow1pm1<float> {
     return {a, c2, c3, c4, c5};
   }
   FIBERSPH_INL float operator()(float x) const {
+#if defined(__CUDA_ARCH__) && defined(FIBERSPH_BENCH_DDT_SERIES)
+    return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5))));  // diagnostic build: the test's cost
+#else
     if (fabsf(x) < 1e-2f) return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5))));
     return powf(1 + x, a) - 1;
+#endif
   }
 };
 template <> struct Pow1pm1<double> {
