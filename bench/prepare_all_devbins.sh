@@ -3,7 +3,7 @@
 # a few minutes a build on 2 cores): .devbin (this checkout, bench/prepare_device.sh), the baselines
 # of BASELINES (label:commit[:patch], the patch a path inside that commit, applied before building),
 # the patched variants of bench/patches/ on HEAD, the flag variants of bench/pair_variants.txt and
-# bench/diag_variants.txt named in LABELS (default rows2; bench/build_variants.sh), then .devpack.tgz
+# bench/diag_variants.txt named in LABELS (default "rows2 ddt_series"; bench/build_variants.sh), then .devpack.tgz
 # (bench/pack_devbins.sh, about 4.4 MB a build).
 # Baselines, fixed commits, are kept once built (FORCE=1 rebuilds them); the rest is rebuilt every time
 # (incremental: seconds when nothing changed), so none is stale.
@@ -46,7 +46,7 @@ done
 specs=() packed=()
 while IFS= read -r line; do
   label=${line%%:*}
-  grep -qw "$label" <<< "${LABELS-rows2}" || continue
+  grep -qw "$label" <<< "${LABELS-rows2 ddt_series}" || continue
   specs+=("$line")
   packed+=(".devbin_$label")
 done < <(grep -hv '^#' bench/pair_variants.txt bench/diag_variants.txt)
