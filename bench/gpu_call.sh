@@ -12,7 +12,6 @@
 set -u
 cd "$(dirname "$0")/.."
 [ -f .devpack.tgz ] && tar xzf .devpack.tgz
-export LD_LIBRARY_PATH=$PWD/.devbin/lib
 O=${OUT:-/tmp/fsph_out} && mkdir -p "$O"
 F="verlet_cubic symplectic_wendland symplectic_wendland_sort1"
 # ddt_series (when packed): the density diffusion's series without its |x| < 1e-2 test (bench/diag_variants.txt)
