@@ -3,19 +3,19 @@
 # a few minutes a build on 2 cores): .devbin (this checkout, bench/prepare_device.sh), the baselines
 # of BASELINES (label:commit[:patch], the patch a path inside that commit, applied before building),
 # the patched variants of bench/patches/ on HEAD, the flag variants of bench/pair_variants.txt and
-# bench/diag_variants.txt named in LABELS (default "rows2 ddt_series"; bench/build_variants.sh), then .devpack.tgz
+# bench/diag_variants.txt named in LABELS (default none; bench/build_variants.sh), then .devpack.tgz
 # (bench/pack_devbins.sh, about 4.4 MB a build).
 # Baselines, fixed commits, are kept once built (FORCE=1 rebuilds them); the rest is rebuilt every time
 # (incremental: seconds when nothing changed), so none is stale.
-# Default baselines: base = a3b03e8 (session 21's build, timed on an H100 and an H200), gather = a380481
-# with its gather_groups.patch (parity 42 of 42 and timed on an H200 in session 23: the same-bits reference).
+# Default baseline: base = a3b03e8 (session 21's build, timed on H100s and an H200). Others as label:commit[:patch],
+# e.g. gather:a380481:bench/patches/gather_groups.patch (session 23's same-bits reference).
 #   bench/prepare_all_devbins.sh            then carry .devpack.tgz to bench/gpu_call.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 force=${FORCE:-0}
 bench/prepare_device.sh > /tmp/prepare_device.log
 baselines=()
-for spec in ${BASELINES:-base:a3b03e8 gather:a380481:bench/patches/gather_groups.patch}; do
+for spec in ${BASELINES:-base:a3b03e8}; do
   IFS=: read -r label commit patch <<< "$spec"
   baselines+=(".devbin_$label")
   [ "$force" = 1 ] || [ ! -x ".devbin_$label/fibersph" ] || continue
@@ -46,7 +46,7 @@ done
 specs=() packed=()
 while IFS= read -r line; do
   label=${line%%:*}
-  grep -qw "$label" <<< "${LABELS-rows2 ddt_series}" || continue
+  grep -qw "$label" <<< "${LABELS-}" || continue
   specs+=("$line")
   packed+=(".devbin_$label")
 done < <(grep -hv '^#' bench/pair_variants.txt bench/diag_variants.txt)

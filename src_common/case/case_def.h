@@ -64,7 +64,7 @@ struct DomainBound {
 struct Parameters {
   int step_algorithm = 1;  // 1 Verlet, 2 Symplectic
   int verlet_steps = 40;
-  int symplectic_sorts = 2;  // cell sorts per Symplectic step: 2 (as DualSPHysics), 1 (kept cells within a skin: the same pairs)
+  int symplectic_sorts = 1;  // cell sorts per Symplectic step: 1 (kept cells within a skin: the same pairs), 2 (as DualSPHysics)
   int kernel = 2;            // 1 cubic spline, 2 Wendland
   int visco_treatment = 1;   // 1 artificial, 2 laminar+SPS, 3 laminar
   double visco = 0.1;        // alpha (artificial) or kinematic viscosity (laminar)

@@ -74,12 +74,8 @@ template <> struct Pow1pm1<float> {
   }
   FIBERSPH_INL float series(float x) const { return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5)))); }
   FIBERSPH_INL float operator()(float x) const {
-#if defined(__CUDA_ARCH__) && defined(FIBERSPH_BENCH_DDT_SERIES)
-    return series(x);  // diagnostic build: the test's cost
-#else
     if (fabsf(x) < 1e-2f) return series(x);
     return powf(1 + x, a) - 1;
-#endif
   }
 };
 template <> struct Pow1pm1<double> {

@@ -123,18 +123,11 @@ FIBERSPH_INL void for_each_neighbour_abs(const CellGrid& g, const unsigned* cell
 //   the candidates outside the support. The CPU hands each pair over at once (same order). The
 //   buffer holds one row's pairs, so an entry is the bare index and its distance is rebuilt with
 //   the row's offsets, as the scan made it.
-// Benchmark knobs (-D in CMAKE_CUDA_FLAGS; the same pairs in the same order): FIBERSPH_PAIR_BUFFER_SIZE
-// entries (default 32); FIBERSPH_FLUSH_ROWS 2 hands the buffer over after every two rows of a plane
-// (the second row's entries follow the first's from a split index on), so the warp's lanes idle less:
-// 225 pair bodies a particle against 239 at reach 3 (bench/neighbour_scan_model.py), for 3 instructions
-// more a pair (default 1; session 25, not yet timed). A plane's pairs at once (sessions 9-16) was 1.6-3x
-// slower on an H100, and a ring of pairs that the warp's lanes run as they agree between rows 21 % slower
-// (session 21): bench/results/gpu_pair_buffer_variants.md, gpu_register_cap.md.
-#ifndef FIBERSPH_FLUSH_ROWS
-#define FIBERSPH_FLUSH_ROWS 1
-#endif
-constexpr int kFlushRows = FIBERSPH_FLUSH_ROWS;
-static_assert(kFlushRows == 1 || kFlushRows == 2, "FIBERSPH_FLUSH_ROWS: 1 or 2");
+// Benchmark knob (-D in CMAKE_CUDA_FLAGS; the same pairs in the same order): FIBERSPH_PAIR_BUFFER_SIZE
+// entries (default 32). A plane's pairs at once (sessions 9-16) was 1.6-3x slower on an H100, a ring of
+// pairs that the warp's lanes run as they agree between rows 21 % slower (session 21), and the buffer
+// handed over every two rows 8 % slower (session 27): bench/results/gpu_pair_buffer_variants.md,
+// gpu_register_cap.md.
 constexpr unsigned kMaxNeighbourIndex = 0xFFFFFFFFu;  // particle indices are unsigned
 #ifdef __CUDA_ARCH__
 constexpr bool kBufferPairs = true;
@@ -152,7 +145,7 @@ struct alignas(16) PairBuffer {  // in local memory: indexed at run time
   FIBERSPH_INL unsigned& operator[](int k) { return b[k]; }
 };
 
-template <bool Buffered = kBufferPairs, int FlushRows = kFlushRows, class F>
+template <bool Buffered = kBufferPairs, class F>
 FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
                                          const CellPos* pc, unsigned i, float support2, F&& f) {
   const CellPos pi = pc[i];
@@ -180,24 +173,14 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
   const auto dist = [&](const CellPos& pj, unsigned base, float oy, float oz) {
     return Vec3<float>{pi.x - pj.x + float(int(base - pj.cell())) * sx, oy - pj.y, oz - pj.z};
   };
-  // FlushRows 2: the offsets of the group's two rows, the second's entries from index split on (past
-  // the buffer while the first row scans); oz is the plane's, and flush's base and oy go unread.
-  [[maybe_unused]] unsigned base1 = 0, base2 = 0;
-  [[maybe_unused]] float oy1 = 0.f, oy2 = 0.f;
-  [[maybe_unused]] bool second = false;
-  [[maybe_unused]] int split = kPairBuffer;
   // The row's buffered pairs, with the row's offsets: base - cell_j is the x cell offset c_i - c_j.
   const auto flush = [&](unsigned base, float oy, float oz) {
     for (int k = 0; k < nbuf; ++k) {
       const unsigned j = buf[k];
-      unsigned b = base;
-      float y = oy;
-      if constexpr (FlushRows == 2) b = k < split ? base1 : base2, y = k < split ? oy1 : oy2;
-      const Vec3<float> d = dist(pc[j], b, y, oz);
+      const Vec3<float> d = dist(pc[j], base, oy, oz);
       f(j, d, d.x * d.x + d.y * d.y + d.z * d.z);
     }
     nbuf = 0;
-    if constexpr (FlushRows == 2) split = second ? 0 : kPairBuffer;
   };
   // Candidates j in [b, e) of a row, x offsets from base. Direct: handed over at once (a cell of
   // a wrapped row, scanned cell by cell).
@@ -243,10 +226,6 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
     }
     const float oz = pi.z - float(dz) * sz;
     for (int dy = lo[1]; dy <= hi[1]; ++dy) {
-      if constexpr (FlushRows == 2) {  // a group starts on every other row, the same rows for every lane
-        second = (dy - lo[1]) & 1;
-        if (!second) flush(0, 0.f, oz);
-      }
       const float ey = gap(dy, pi.y, sy), rem = reach2 - ez * ez - ey * ey;
       if (rem <= 0) continue;
       int cy = c0[1] + dy;
@@ -272,15 +251,10 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
         const int a0 = xlo < 0 ? 0 : xlo, a1 = xhi >= g.n[0] ? g.n[0] - 1 : xhi;
         if (a0 > a1) continue;
         const unsigned base = unsigned(c0[0]) + row;
-        if constexpr (FlushRows == 2) {
-          if (second) base2 = base, oy2 = oy, split = nbuf;
-          else base1 = base, oy1 = oy;
-        }
         scan(cell_begin[row + unsigned(a0)], cell_end[row + unsigned(a1)], base, oy, oz, false);
-        if constexpr (FlushRows == 1) flush(base, oy, oz);
+        flush(base, oy, oz);
         continue;
       }
-      if constexpr (FlushRows == 2) flush(0, 0.f, oz);  // a wrapped row hands its pairs over at once: the earlier ones first
       for (int dx = xl; dx <= xh; ++dx) {  // the row wraps: cell by cell, images one period away
         int cx = c0[0] + dx;
         if (cx < 0 || cx >= g.n[0]) cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
@@ -288,7 +262,6 @@ FIBERSPH_INL void for_each_neighbour_rel(const CellGrid& g, const unsigned* cell
         scan(cell_begin[c], cell_end[c], c - unsigned(dx), oy, oz, true);
       }
     }
-    if constexpr (FlushRows == 2) flush(0, 0.f, oz);
   }
 }
 

@@ -227,7 +227,7 @@ TEST(CaseReader, ReadsEverySection) {
   const Parameters& p = c.params;
   EXPECT_EQ(p.step_algorithm, 2);
   EXPECT_EQ(p.verlet_steps, 30);
-  EXPECT_EQ(p.symplectic_sorts, 2);  // the default: a sort before the predictor and the corrector
+  EXPECT_EQ(p.symplectic_sorts, 1);  // the default: one sort, before the corrector (kept cells within a skin)
   EXPECT_EQ(p.kernel, 1);
   EXPECT_EQ(p.visco_treatment, 3);
   EXPECT_DOUBLE_EQ(p.visco, 1e-6);

@@ -100,9 +100,8 @@ Found compare(const DomainBox& d, double h, int dim, int reach, double skin, dou
     return std::abs(std::sqrt(image_r2(d, k.pos[i], k.pos[j])) - 2 * h) < 1e-6 * h;
   };
   Found f;
-  // Loops: the host's cell-relative one, the absolute one, and the device's buffered one (pairs
-  // handed over every row and every two rows).
-  for (int loop = 0; loop < 4; ++loop) {
+  // Loops: the host's cell-relative one, the absolute one, and the device's buffered one.
+  for (int loop = 0; loop < 3; ++loop) {
     std::set<std::pair<unsigned, unsigned>> got;
     for (unsigned i = 0; i < k.pos.size(); ++i) {
       const auto add = [&](unsigned j) { got.insert({std::min(i, j), std::max(i, j)}); };
@@ -110,9 +109,7 @@ Found compare(const DomainBox& d, double h, int dim, int reach, double skin, dou
       if (loop == 0)
         for_each_neighbour_rel<false>(g, k.begin.data(), k.end.data(), k.pc.data(), i, float(support2), add_rel);
       else if (loop == 2)
-        for_each_neighbour_rel<true, 1>(g, k.begin.data(), k.end.data(), k.pc.data(), i, float(support2), add_rel);
-      else if (loop == 3)
-        for_each_neighbour_rel<true, 2>(g, k.begin.data(), k.end.data(), k.pc.data(), i, float(support2), add_rel);
+        for_each_neighbour_rel<true>(g, k.begin.data(), k.end.data(), k.pc.data(), i, float(support2), add_rel);
       else
         for_each_neighbour_abs(g, k.begin.data(), k.end.data(), k.pos.data(), k.pos[i],
                                [&](unsigned j, const Vec3d&, double r2) {

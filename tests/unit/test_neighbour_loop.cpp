@@ -125,22 +125,19 @@ struct Pair {
   Vec3<float> d;
   float r2;
 };
-// flush_rows: 0 the host's direct loop, 1 or 2 the device's buffer handed over after that many rows.
-std::vector<Pair> pairs_of(const CellGrid& g, const Sorted& s, unsigned i, float support2, int flush_rows) {
+// buffered: the device's loop (pairs handed over a row at a time), else the host's direct one.
+std::vector<Pair> pairs_of(const CellGrid& g, const Sorted& s, unsigned i, float support2, bool buffered) {
   std::vector<Pair> out;
   const auto f = [&](unsigned j, const Vec3<float>& d, float r2) { out.push_back({j, d, r2}); };
-  if (flush_rows == 1)
-    for_each_neighbour_rel<true, 1>(g, s.begin.data(), s.end.data(), s.pc.data(), i, support2, f);
-  else if (flush_rows == 2)
-    for_each_neighbour_rel<true, 2>(g, s.begin.data(), s.end.data(), s.pc.data(), i, support2, f);
+  if (buffered)
+    for_each_neighbour_rel<true>(g, s.begin.data(), s.end.data(), s.pc.data(), i, support2, f);
   else
     for_each_neighbour_rel<false>(g, s.begin.data(), s.end.data(), s.pc.data(), i, support2, f);
   return out;
 }
 }  // namespace
 
-// Dense enough (about 300 neighbours, more than kPairBuffer in a row of cells) that the buffer fills mid-row;
-// with two rows a flush it also fills in a group's second row, with entries of both rows in it.
+// Dense enough (about 300 neighbours, more than kPairBuffer in a row of cells) that the buffer fills mid-row.
 TEST(NeighbourLoop, BufferedPairsAreTheHostsPairsInTheSameOrder) {
   const DomainBox open{{0, 0, 0}, {0.05, 0.04, 0.03}, {0, 0, 0}};
   const DomainBox periodic{{0, 0, 0}, {0.05, 0.04, 0.03}, {1, 1, 1}};
@@ -152,17 +149,15 @@ TEST(NeighbourLoop, BufferedPairsAreTheHostsPairsInTheSameOrder) {
       const Sorted s = sort_into(g, random_in(d, n, dim, 23, 0.02));
       std::size_t most = 0, most_in_row = 0;
       for (unsigned i = 0; i < s.pos.size(); i += 7) {
-        const auto a = pairs_of(g, s, i, float(4 * h * h), 0);
-        for (int rows : {1, 2}) {
-          const auto b = pairs_of(g, s, i, float(4 * h * h), rows);
-          ASSERT_EQ(a.size(), b.size()) << "particle " << i << " reach " << reach << " rows " << rows;
-          for (std::size_t k = 0; k < a.size(); ++k) {
-            ASSERT_EQ(a[k].j, b[k].j) << "particle " << i << " pair " << k << " rows " << rows;
-            EXPECT_EQ(a[k].d.x, b[k].d.x);
-            EXPECT_EQ(a[k].d.y, b[k].d.y);
-            EXPECT_EQ(a[k].d.z, b[k].d.z);
-            EXPECT_EQ(a[k].r2, b[k].r2);
-          }
+        const auto a = pairs_of(g, s, i, float(4 * h * h), false);
+        const auto b = pairs_of(g, s, i, float(4 * h * h), true);
+        ASSERT_EQ(a.size(), b.size()) << "particle " << i << " reach " << reach;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          ASSERT_EQ(a[k].j, b[k].j) << "particle " << i << " pair " << k;
+          EXPECT_EQ(a[k].d.x, b[k].d.x);
+          EXPECT_EQ(a[k].d.y, b[k].d.y);
+          EXPECT_EQ(a[k].d.z, b[k].d.z);
+          EXPECT_EQ(a[k].r2, b[k].r2);
         }
         most = std::max(most, a.size());
         std::map<std::pair<int, int>, std::size_t> per_row;  // (y, z) cell of j: a row (the image's row across a period)

@@ -1,5 +1,5 @@
-// SymplecticSorts 1 (one cell sort a step, before the corrector; the predictor keeps its cells
-// within a skin, so it sees the very pairs a sort would give) against the default two (as
+// SymplecticSorts 1 (the default: one cell sort a step, before the corrector; the predictor keeps
+// its cells within a skin, so it sees the very pairs a sort would give) against two (as
 // DualSPHysics sorts), on the 2-D dam break: the same flow, and, with a density range that the
 // impact leaves, the same exclusions (a step with exclusions pending sorts before the predictor).
 #include <gtest/gtest.h>
@@ -21,13 +21,13 @@ test::CaseRun run_dam(int sorts, bool double_precision, double tmax, const char*
                       const std::string& extra = "", const std::string& base = "dambreak2d_koshizuka_Def.xml") {
   std::string file = test::edited_case(base, R"(<parameter key="RhopOutMax" value="1300")",
                                        extra + R"(<parameter key="RhopOutMax" value=")" + rho_max + "\"", tag);
-  if (sorts == 1) {
-    const std::string once = test::edited_case(file, R"(<parameter key="StepAlgorithm" value="2")",
-                                               R"(<parameter key="SymplecticSorts" value="1" /><parameter key="StepAlgorithm" value="2")",
-                                               std::string(tag) + "_once");
-    std::remove(file.c_str());
-    file = once;
-  }
+  // Named either way: neither run rests on the default.
+  const std::string sorted = test::edited_case(
+      file, R"(<parameter key="StepAlgorithm" value="2")",
+      R"(<parameter key="SymplecticSorts" value=")" + std::to_string(sorts) + R"(" /><parameter key="StepAlgorithm" value="2")",
+      std::string(tag) + "_sorts");
+  std::remove(file.c_str());
+  file = sorted;
   RunOverrides ov;
   ov.dp = kDp;
   ov.tmax = tmax;
