@@ -72,9 +72,8 @@ template <> struct Pow1pm1<float> {
     const float c2 = a * (a - 1) / 2, c3 = c2 * (a - 2) / 3, c4 = c3 * (a - 3) / 4, c5 = c4 * (a - 4) / 5;
     return {a, c2, c3, c4, c5};
   }
-  FIBERSPH_INL float series(float x) const { return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5)))); }
   FIBERSPH_INL float operator()(float x) const {
-    if (fabsf(x) < 1e-2f) return series(x);
+    if (fabsf(x) < 1e-2f) return x * (a + x * (c2 + x * (c3 + x * (c4 + x * c5))));
     return powf(1 + x, a) - 1;
   }
 };
