@@ -22,6 +22,19 @@ for c in ${PARITY_CASES-xml_cases/*_Def.xml}; do
     sed 's#key="NNViscousFirstMoment" value="1"#key="NNViscousFirstMoment" value="0"#' "$c" > "$W/${name}_Def.xml"
     c="$W/${name}_Def.xml"; echo "$name: parity without NNViscousFirstMoment (the GPU engine refuses it)"
   fi
+  # Implicit viscosity at a tight CG tolerance: at the cases' 1e-6 two correct runs part by where their
+  # solves stop (the smooth mode's error, carried by the initial guess, builds up over the steps): the
+  # CPU engine alone, single, cell reach 3 against 2, parts by 1.9e-6 dp in 300 steps on the implicit
+  # Poiseuille, 1.3e-7 at 1e-10 (bench/results/gpu_parity.md, session 28). PARITY_IMPLICIT_TOL= keeps the case's.
+  itol=${PARITY_IMPLICIT_TOL-1e-10}
+  if [ -n "$itol" ] && grep -q 'key="ViscoImplicit" value="1"' "$c"; then
+    sed -e '/key="ViscoImplicitTolerance"/d' \
+      -e "s#\(<parameter key=\"ViscoImplicit\" value=\"1\"[^>]*/>\)#\1<parameter key=\"ViscoImplicitTolerance\" value=\"$itol\" />#" \
+      "$c" > "$W/${name}_tol_Def.xml"
+    c="$W/${name}_tol_Def.xml"
+    grep -q "key=\"ViscoImplicitTolerance\" value=\"$itol\"" "$c" || { echo "$name: the tolerance edit did not match"; status=1; continue; }
+    echo "$name: parity at ViscoImplicitTolerance $itol"
+  fi
   for e in cpu gpu; do
     for p in single double; do
       $BIN/fibersph "$c" "$W/$name/${e}_$p" -$e --precision $p --max-steps "$STEPS" --tout 1e9 --quiet \

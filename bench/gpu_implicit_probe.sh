@@ -4,7 +4,7 @@
 # (label:bin_dir). The runs start from the same particles, so the first step whose count differs is where the
 # engines' solves part (session 27: the GPU single run averaged 28.90 a step after bd6514c, 31.85 before, the CPU
 # 31.79). Per step from run.json's totals of runs of 1..STEPS steps. Table to $OUT/implicit_probe.txt.
-#   BINS="new:.devbin old:.devbin_cubic_fac_branch" bench/gpu_implicit_probe.sh
+#   BINS="new:.devbin prev:.devbin_prev" bench/gpu_implicit_probe.sh
 set -uo pipefail
 cd "$(dirname "$0")/.."
 OUT=${OUT:-/tmp/fsph_out} && mkdir -p "$OUT"

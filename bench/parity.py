@@ -12,7 +12,8 @@ single (GPU single against CPU double within 2 E_sd); GPU double must agree with
 within 1e-4 E_sd (four orders below what single precision changes). With implicit viscosity
 the double floor is the CG tolerance tol (run.json): a solve stops once its relative residual is
 below tol, rounding can make one engine stop an iteration later than the other, and since
-|M^-1| <= 1 their velocities then differ by up to about tol |v|. One CSV row per check.
+|M^-1| <= 1 their velocities then differ by up to about tol |v|. Those stops' errors build up
+over the steps, so bench/gpu_check.sh runs implicit cases at tol 1e-10. One CSV row per check.
 """
 import json
 import os

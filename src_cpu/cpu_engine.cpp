@@ -109,7 +109,7 @@ template <class Real> class CpuEngine final : public Engine {
     b += bytes(visc_) + bytes(nu_) + bytes(tau_) + bytes(gradc_) + bytes(divr_);
     b += bytes(orient_) + bytes(orientm1_) + bytes(orientpre_) + bytes(dorient_) + bytes(vgrad_) + bytes(orient_fix_);
     b += bytes(cell_begin_) + bytes(cell_end_) + bytes(pc_);
-    b += bytes(kv_rhs_) + bytes(kv_r_) + bytes(kv_p_) + bytes(kv_q_) + bytes(kv_dinv_) + bytes(kv_z_) + bytes(kv_cd_) +
+    b += bytes(kv_rhs_) + bytes(kv_x_) + bytes(kv_r_) + bytes(kv_p_) + bytes(kv_q_) + bytes(kv_dinv_) + bytes(kv_z_) + bytes(kv_cd_) +
          bytes(kv_cr_) + bytes(kv_av_);
     return b / n;
   }
@@ -130,8 +130,8 @@ template <class Real> class CpuEngine final : public Engine {
             ptr(orient_), ptr(orientm1_), ptr(orientpre_), ptr(dorient_), ptr(vgrad_), ptr(orient_fix_), ptr(pc_)};
   }
   KrylovArrays<Real> krylov() {
-    return {ptr(kv_rhs_), ptr(kv_r_),  ptr(kv_p_),  ptr(kv_q_), ptr(kv_dinv_),
-            ptr(kv_z_),   ptr(kv_cd_), ptr(kv_cr_), ptr(kv_av_)};
+    return {ptr(kv_rhs_), ptr(kv_x_),  ptr(kv_r_),  ptr(kv_p_),  ptr(kv_q_),
+            ptr(kv_dinv_), ptr(kv_z_), ptr(kv_cd_), ptr(kv_cr_), ptr(kv_av_)};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -255,7 +255,8 @@ template <class Real> class CpuEngine final : public Engine {
       orient_fix_.resize(n);
     }
     if (implicit_) {  // Krylov vectors live within one update: resized, never gathered
-      for (auto* v : {&kv_rhs_, &kv_r_, &kv_p_, &kv_q_}) v->resize(n);
+      kv_rhs_.resize(n);
+      for (auto* v : {&kv_x_, &kv_r_, &kv_p_, &kv_q_}) v->resize(n);
       kv_dinv_.resize(n);
       if (chebyshev_)
         for (auto* v : {&kv_z_, &kv_cd_, &kv_cr_}) v->resize(n);
@@ -272,8 +273,9 @@ template <class Real> class CpuEngine final : public Engine {
   std::vector<Vec3d> pos_, tmp_pos_;
   std::vector<VelRho<Real>> velrho_, tmp_velrho_;
   std::vector<CellPos> pc_;
-  std::vector<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_, kv_av_;
-  std::vector<Real> kv_dinv_;
+  std::vector<Vec3<Real>> kv_rhs_, kv_av_;
+  std::vector<KVec> kv_x_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_;  // double whatever Real is
+  std::vector<KrylovReal> kv_dinv_;
   std::vector<Sym3<Real>> orient_, orientm1_, orientpre_, dorient_, tmp_orient_;
   std::vector<Mat3<Real>> vgrad_;
   std::vector<std::uint32_t> orient_fix_;

@@ -238,7 +238,7 @@ template <class Real> class GpuEngine final : public Engine {
                velm1_.bytes() + rhom1_.bytes() + velpre_.bytes() + rhopre_.bytes() + perm_.bytes() + cell_begin_.bytes() +
                scratch_.bytes() + cub_tmp_.bytes() + visc_.bytes() + nu_.bytes() + tau_.bytes() + gradc_.bytes() +
                divr_.bytes() + orient_.bytes() + orientm1_.bytes() + orientpre_.bytes() + dorient_.bytes() +
-               vgrad_.bytes() + orient_fix_.bytes() + kv_rhs_.bytes() + kv_r_.bytes() + kv_p_.bytes() + kv_q_.bytes() +
+               vgrad_.bytes() + orient_fix_.bytes() + kv_rhs_.bytes() + kv_x_.bytes() + kv_r_.bytes() + kv_p_.bytes() + kv_q_.bytes() +
                kv_dinv_.bytes() + kv_z_.bytes() + kv_cd_.bytes() + kv_cr_.bytes() + kv_av_.bytes();
     return b / double(std::max(1u, n_));
   }
@@ -267,8 +267,8 @@ template <class Real> class GpuEngine final : public Engine {
             orient_.data(), orientm1_.data(), orientpre_.data(), dorient_.data(), vgrad_.data(), orient_fix_.data(), tr_.pc};
   }
   KrylovArrays<Real> krylov() {
-    return {kv_rhs_.data(), kv_r_.data(),  kv_p_.data(),  kv_q_.data(), kv_dinv_.data(),
-            kv_z_.data(),   kv_cd_.data(), kv_cr_.data(), kv_av_.data()};
+    return {kv_rhs_.data(), kv_x_.data(),  kv_r_.data(),  kv_p_.data(),  kv_q_.data(),
+            kv_dinv_.data(), kv_z_.data(), kv_cd_.data(), kv_cr_.data(), kv_av_.data()};
   }
   CellGrid grid() const { return grid_; }
   const unsigned* cell_begin() const { return cell_begin_.data(); }
@@ -513,7 +513,8 @@ template <class Real> class GpuEngine final : public Engine {
       orient_fix_.resize(n);
     }
     if (implicit_) {  // Krylov vectors live within one update: resized, never gathered
-      for (auto* v : {&kv_rhs_, &kv_r_, &kv_p_, &kv_q_}) v->resize(n);
+      kv_rhs_.resize(n);
+      for (auto* v : {&kv_x_, &kv_r_, &kv_p_, &kv_q_}) v->resize(n);
       kv_dinv_.resize(n);
       if (chebyshev_)
         for (auto* v : {&kv_z_, &kv_cd_, &kv_cr_}) v->resize(n);
@@ -546,8 +547,9 @@ template <class Real> class GpuEngine final : public Engine {
   DeviceBuffer<unsigned> perm_, cell_begin_;  // sort permutation, cell starts
   DeviceBuffer<unsigned long long> counts_d_;
   mutable DeviceBuffer<unsigned long long> pend_d_;
-  DeviceBuffer<Vec3<Real>> kv_rhs_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_, kv_av_;  // implicit viscosity only
-  DeviceBuffer<Real> kv_dinv_;
+  DeviceBuffer<Vec3<Real>> kv_rhs_, kv_av_;  // implicit viscosity only
+  DeviceBuffer<KVec> kv_x_, kv_r_, kv_p_, kv_q_, kv_z_, kv_cd_, kv_cr_;  //   double whatever Real is
+  DeviceBuffer<KrylovReal> kv_dinv_;
   DeviceBuffer<double> dsum_d_;
 };
 

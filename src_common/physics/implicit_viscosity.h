@@ -17,15 +17,15 @@
 
 namespace fsph {
 
-// sum_b c_ab over every neighbour: the diagonal of A (<= 0; 0 for a wall particle). The same
-// pair expression as the operator, so that it equals A(e_a)_a to the bit.
-template <class Real, class Kernel, int Visco>
-FIBERSPH_INL Real viscous_operator_diagonal(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
-                                           const unsigned* cell_begin, const unsigned* cell_end,
-                                           const SphParams<Real>& p, const Kernel& k) {
-  Real d = 0;
+// sum_b c_ab over every neighbour: the diagonal of A (<= 0; 0 for a wall particle), summed in Acc.
+// The same pair expression as the operator, so that it equals A(e_a)_a (summed in Acc) to the bit.
+template <class Real, class Kernel, int Visco, class Acc = Real>
+FIBERSPH_INL Acc viscous_operator_diagonal(unsigned i, const ParticleView<Real>& v, const CellGrid& g,
+                                          const unsigned* cell_begin, const unsigned* cell_end,
+                                          const SphParams<Real>& p, const Kernel& k) {
+  Acc d = 0;
   if (v.kind[i] != kKindFluid) return d;
-  const Vec3<Real> e{1, 0, 0};
+  const Vec3<Acc> e{1, 0, 0};
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto&, auto r2d) {
     const bool fluid_j = v.fluid_nb(j);
     const Real r2 = Real(r2d);
@@ -36,15 +36,15 @@ FIBERSPH_INL Real viscous_operator_diagonal(unsigned i, const ParticleView<Real>
   return d;
 }
 
-// (M u)_a = u_a - theta A(u)_a for a fluid particle, 0 for a wall particle. u holds every
-// particle: the velocities themselves (walls at their velocity) for a residual, or a Krylov
+// (M u)_a = u_a - theta A(u)_a for a fluid particle, 0 for a wall particle, in the precision S of
+// u. u holds every particle: the velocities (walls at their velocity) for a residual, or a Krylov
 // vector with zero wall entries for the fluid block alone (Field: viscous_operator's u).
-template <class Real, class Kernel, int Visco, class Field>
-FIBERSPH_INL Vec3<Real> implicit_matrix_apply(unsigned i, const ParticleView<Real>& v, const Field& u,
-                                             const CellGrid& g, const unsigned* cell_begin, const unsigned* cell_end,
-                                             const SphParams<Real>& p, const Kernel& k, Real theta) {
-  if (v.kind[i] != kKindFluid) return Vec3<Real>{0, 0, 0};
-  const Vec3<Real> au = viscous_operator<Real, Kernel, Visco>(i, v, u, g, cell_begin, cell_end, p, k);
+template <class Real, class Kernel, int Visco, class Field, class S>
+FIBERSPH_INL Vec3<S> implicit_matrix_apply(unsigned i, const ParticleView<Real>& v, const Field& u, const CellGrid& g,
+                                          const unsigned* cell_begin, const unsigned* cell_end,
+                                          const SphParams<Real>& p, const Kernel& k, S theta) {
+  if (v.kind[i] != kKindFluid) return Vec3<S>{0, 0, 0};
+  const Vec3<S> au = viscous_operator<Real, Kernel, Visco>(i, v, u, g, cell_begin, cell_end, p, k);
   return u[i] - theta * au;
 }
 

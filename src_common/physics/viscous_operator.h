@@ -4,6 +4,8 @@
 // The interaction applies it to the particle velocities; an implicit solver can apply the same
 // operator to any field u (Krylov vector) with the viscosities frozen.
 #pragma once
+#include <type_traits>
+
 #include "core/hd.h"
 #include "neighbours/cell_grid.h"
 #include "particles/particle_view.h"
@@ -11,10 +13,11 @@
 
 namespace fsph {
 
-// One pair's contribution. mu_sum_over_rho2 = (mu_a + mu_b)/(rho_a rho_b) [m^2/s].
-template <class Real>
-FIBERSPH_INL Vec3<Real> laminar_viscous_pair(Vec3<Real> du, Real fac, Real r2, Real mj, Real mu_sum_over_rho2, Real eta2) {
-  return (mj * mu_sum_over_rho2 * fac * r2 / (r2 + eta2)) * du;
+// One pair's contribution. mu_sum_over_rho2 = (mu_a + mu_b)/(rho_a rho_b) [m^2/s]. The coefficient
+// is computed in Real; du (and the result) may be wider: the implicit solve's Krylov vectors are double.
+template <class Real, class U>
+FIBERSPH_INL Vec3<U> laminar_viscous_pair(Vec3<U> du, Real fac, Real r2, Real mj, Real mu_sum_over_rho2, Real eta2) {
+  return U(mj * mu_sum_over_rho2 * fac * r2 / (r2 + eta2)) * du;
 }
 
 // The viscosity a wall takes from fluid particle i, times the wall's factor: f mu_i; with
@@ -64,14 +67,16 @@ template <class Real> struct VelocityField {
   FIBERSPH_INL Vec3<Real> operator[](unsigned i) const { return velrho[i].vel; }
 };
 
-// u: a field of every particle, u[i] -> Vec3<Real> (a Krylov vector, or VelocityField).
+// u: a field of every particle, u[i] -> Vec3<Real> (VelocityField) or Vec3<double> (a Krylov
+// vector); the sum runs in u's precision.
 template <class Real, class Kernel, int Visco, class Field>
-FIBERSPH_INL Vec3<Real> viscous_operator(unsigned i, const ParticleView<Real>& v, const Field& u, const CellGrid& g,
-                                         const unsigned* cell_begin, const unsigned* cell_end,
-                                         const SphParams<Real>& p, const Kernel& k) {
-  Vec3<Real> acc{0, 0, 0};
+FIBERSPH_INL auto viscous_operator(unsigned i, const ParticleView<Real>& v, const Field& u, const CellGrid& g,
+                                   const unsigned* cell_begin, const unsigned* cell_end, const SphParams<Real>& p,
+                                   const Kernel& k) {
+  using V = std::decay_t<decltype(u[i])>;
+  V acc{0, 0, 0};
   if (v.kind[i] != kKindFluid) return acc;
-  const Vec3<Real> ui = u[i];
+  const V ui = u[i];
   for_each_neighbour(g, cell_begin, cell_end, v, i, p.support2, [&](unsigned j, const auto&, auto r2d) {
     const bool fluid_j = v.fluid_nb(j);
     const Real r2 = Real(r2d);

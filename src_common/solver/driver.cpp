@@ -156,13 +156,13 @@ void write_run_json(const SimSetup& s, const Engine& e, const RunContext& ctx, c
         {"operator_applications", x.applications},
         {"residual_reached", {{"max", x.max_residual}, {"last", x.last_residual}}},
         {"failure", x.failure}};
-    // CG stops on its recursive residual; the true one, recomputed from v, can stay above the
-    // tolerance where the precision cannot reach it (single, Bingham Poiseuille H/40 on an H200:
-    // 3e-4 at tolerance 1e-6, in twice the iterations of double, plug within 6e-5 of double's).
+    // CG stops on its recursive residual; the true one, recomputed from the solution, can stay
+    // above a tolerance near the floor of the Krylov vectors' double precision (1e-15 and below).
     if (x.max_residual > 2 * p.visco_implicit_tol)
       approx.push_back("implicit viscosity: relative residual up to " + num_text(x.max_residual) +
-                       " against ViscoImplicitTolerance " + num_text(p.visco_implicit_tol) + " (the floor of " +
-                       ctx.precision + " precision): it bounds the velocity error only to that relative size");
+                       " against ViscoImplicitTolerance " + num_text(p.visco_implicit_tol) +
+                       " (below what the solve's double vectors reach): it bounds the velocity error only to that "
+                       "relative size");
   }
   {
     nlohmann::json hist = nlohmann::json::array();

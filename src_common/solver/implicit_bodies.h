@@ -10,18 +10,26 @@
 
 namespace fsph {
 
-// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Their wall entries are zero:
-// the walls' velocities enter as Dirichlet values, from a.velrho, in the residual only.
+// The Krylov vectors' precision whatever Real is. Float vectors cannot hold a residual of 1e-6 for a
+// stiff M (their true residual stalled at ~3e-4 on the Bingham Poiseuille), so a float solve stopped
+// where rounding let its recursive residual claim it (gpu_parity.md, session 28). M's coefficients
+// stay in Real; only the vectors and sums are double (+64 bytes a particle in single).
+using KrylovReal = double;
+using KVec = Vec3<KrylovReal>;
+
+// Krylov vectors (allocated by the engines only with ViscoImplicit = 1). Their wall entries are zero
+// but in x, which holds the walls' velocities: the Dirichlet values of the residual.
 template <class Real> struct KrylovArrays {
-  Vec3<Real>* rhs;  // v*
-  Vec3<Real>* r;    // residual v* - M v
-  Vec3<Real>* p;    // search direction
-  Vec3<Real>* q;    // M p (and M cd inside the Chebyshev preconditioner)
-  Real* dinv;       // 1 / M_aa (0 on walls)
-  Vec3<Real>* z;    // Chebyshev only (else null): preconditioned residual
-  Vec3<Real>* cd;   //   inner update direction
-  Vec3<Real>* cr;   //   inner residual
-  Vec3<Real>* av;   // viscous acceleration of the last solve: the next initial guess (kept across sorts)
+  Vec3<Real>* rhs;    // v*
+  KVec* x;            // the solution while it is solved (a.velrho takes it at the end)
+  KVec* r;            // residual v* - M x
+  KVec* p;            // search direction
+  KVec* q;            // M p (and M cd inside the Chebyshev preconditioner)
+  KrylovReal* dinv;   // 1 / M_aa (0 on walls)
+  KVec* z;            // Chebyshev only (else null): preconditioned residual
+  KVec* cd;           //   inner update direction
+  KVec* cr;           //   inner residual
+  Vec3<Real>* av;     // viscous acceleration of the last solve: the next initial guess (kept across sorts)
 };
 
 // --- integration split around the solve ---
@@ -87,22 +95,30 @@ template <class Real> struct ImplicitSymplecticKick {
 
 // --- the Krylov loop's bodies ---
 
-// Initial guess v = v* + theta a_v with a_v the viscous acceleration of the previous solve (the
-// viscous term varies slowly from one update to the next), and a_v of this solve once done.
+// Initial guess x = v* + theta a_v with a_v the viscous acceleration of the previous solve (the
+// viscous term varies slowly from one update to the next); walls: their velocity.
 template <class Real> struct ImplicitGuessBody {
   StateArrays<Real> a;
   KrylovArrays<Real> kv;
-  Real theta;
+  KrylovReal theta;
   FIBERSPH_INL void operator()(unsigned i) const {
-    if (a.kind[i] == kKindFluid) a.velrho[i].vel = kv.rhs[i] + theta * kv.av[i];
+    kv.x[i] = a.kind[i] == kKindFluid ? vcast<KrylovReal>(kv.rhs[i]) + theta * vcast<KrylovReal>(kv.av[i])
+                                      : vcast<KrylovReal>(a.velrho[i].vel);
   }
 };
-template <class Real> struct ImplicitSaveAccBody {
+// The fluid takes the solution, and a_v of this solve (from the velocity as stored) is kept.
+template <class Real> struct ImplicitTakeSolutionBody {
   StateArrays<Real> a;
   KrylovArrays<Real> kv;
   Real inv_theta;
   FIBERSPH_INL void operator()(unsigned i) const {
-    kv.av[i] = a.kind[i] == kKindFluid ? inv_theta * (a.velrho[i].vel - kv.rhs[i]) : Vec3<Real>{0, 0, 0};
+    if (a.kind[i] != kKindFluid) {
+      kv.av[i] = Vec3<Real>{0, 0, 0};
+      return;
+    }
+    const Vec3<Real> v = vcast<Real>(kv.x[i]);
+    a.velrho[i].vel = v;
+    kv.av[i] = inv_theta * (v - kv.rhs[i]);
   }
 };
 
@@ -110,39 +126,40 @@ template <class Real, class Kernel, int Visco> struct ImplicitDiagBody {  // din
   StateArrays<Real> a;
   Neighbours<Real, Kernel> nb;
   KrylovArrays<Real> kv;
-  Real theta;
+  KrylovReal theta;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) {
-      kv.dinv[i] = Real(0);
+      kv.dinv[i] = 0;
       return;
     }
-    const Real d = viscous_operator_diagonal<Real, Kernel, Visco>(i, a.view(), nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k);
-    kv.dinv[i] = Real(1) / (Real(1) - theta * d);
+    const KrylovReal d = viscous_operator_diagonal<Real, Kernel, Visco, KrylovReal>(i, a.view(), nb.grid, nb.cell_begin,
+                                                                                  nb.cell_end, nb.p, nb.k);
+    kv.dinv[i] = 1 / (1 - theta * d);
   }
 };
 
-template <class Real, class Kernel, int Visco> struct ImplicitResidualBody {  // r = v* - M v
+template <class Real, class Kernel, int Visco> struct ImplicitResidualBody {  // r = v* - M x
   StateArrays<Real> a;
   Neighbours<Real, Kernel> nb;
   KrylovArrays<Real> kv;
-  Real theta;
+  KrylovReal theta;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) {
-      kv.r[i] = Vec3<Real>{0, 0, 0};
+      kv.r[i] = KVec{0, 0, 0};
       return;
     }
-    const Vec3<Real> mv = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), VelocityField<Real>{a.velrho}, nb.grid,
-                                                                     nb.cell_begin, nb.cell_end, nb.p, nb.k, theta);
-    kv.r[i] = kv.rhs[i] - mv;
+    const KVec mx = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), static_cast<const KVec*>(kv.x), nb.grid,
+                                                               nb.cell_begin, nb.cell_end, nb.p, nb.k, theta);
+    kv.r[i] = vcast<KrylovReal>(kv.rhs[i]) - mx;
   }
 };
 
 template <class Real, class Kernel, int Visco> struct ImplicitApplyBody {  // out = M in (in: zero on walls)
   StateArrays<Real> a;
   Neighbours<Real, Kernel> nb;
-  const Vec3<Real>* in;
-  Vec3<Real>* out;
-  Real theta;
+  const KVec* in;
+  KVec* out;
+  KrylovReal theta;
   FIBERSPH_INL void operator()(unsigned i) const {
     out[i] = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), in, nb.grid, nb.cell_begin, nb.cell_end, nb.p, nb.k, theta);
   }
@@ -171,14 +188,14 @@ template <class Real> struct JacobiDotTerm {  // r . D^-1 r
   FIBERSPH_INL double operator()(unsigned i) const { return double(dinv[i]) * ddot(r[i], r[i]); }
 };
 
-// v += alpha p, r -= alpha q (fluid only: walls keep their velocity).
+// x += alpha p, r -= alpha q (fluid only: walls keep their velocity).
 template <class Real> struct CgStepBody {
   StateArrays<Real> a;
   KrylovArrays<Real> kv;
-  Real alpha;
+  KrylovReal alpha;
   FIBERSPH_INL void operator()(unsigned i) const {
     if (a.kind[i] != kKindFluid) return;
-    a.velrho[i].vel += alpha * kv.p[i];
+    kv.x[i] += alpha * kv.p[i];
     kv.r[i] += (-alpha) * kv.q[i];
   }
 };
@@ -186,11 +203,11 @@ template <class Real> struct CgStepBody {
 // p = z + beta p, z = D^-1 r (Jacobi, not stored) or kv.z; beta < 0: the first direction p = z.
 template <class Real> struct CgDirectionBody {
   KrylovArrays<Real> kv;
-  Real beta;
+  KrylovReal beta;
   bool jacobi;
   FIBERSPH_INL void operator()(unsigned i) const {
-    const Vec3<Real> z = jacobi ? kv.dinv[i] * kv.r[i] : kv.z[i];
-    kv.p[i] = beta < Real(0) ? z : z + beta * kv.p[i];
+    const KVec z = jacobi ? kv.dinv[i] * kv.r[i] : kv.z[i];
+    kv.p[i] = beta < 0 ? z : z + beta * kv.p[i];
   }
 };
 
@@ -199,7 +216,7 @@ template <class Real> struct CgDirectionBody {
 // cd = s1 cd + s2 D^-1 cr, z += cd.
 template <class Real> struct ChebStartBody {
   KrylovArrays<Real> kv;
-  Real inv_c;
+  KrylovReal inv_c;
   FIBERSPH_INL void operator()(unsigned i) const {
     kv.cr[i] = kv.r[i];
     kv.cd[i] = (inv_c * kv.dinv[i]) * kv.r[i];
@@ -208,9 +225,9 @@ template <class Real> struct ChebStartBody {
 };
 template <class Real> struct ChebStepBody {
   KrylovArrays<Real> kv;
-  Real s1, s2;
+  KrylovReal s1, s2;
   FIBERSPH_INL void operator()(unsigned i) const {
-    kv.cr[i] += Real(-1) * kv.q[i];
+    kv.cr[i] += KrylovReal(-1) * kv.q[i];
     kv.cd[i] = s1 * kv.cd[i] + (s2 * kv.dinv[i]) * kv.cr[i];
     kv.z[i] += kv.cd[i];
   }

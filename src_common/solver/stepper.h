@@ -325,7 +325,7 @@ template <class Real, class Backend> class Stepper {
       if constexpr (kImplicitForm<V>) {
         const Neighbours<Real, K> nb{scan_grid(), b_.cell_begin(), b_.cell_end(), p_, K::make(s_.h, s_.dim)};
         for (int k = 0;; ++k) {
-          const ImplicitSolveResult r = imp_.template solve<K, V>(b_, nb, theta);
+          const ImplicitSolveResult r = imp_.template solve<K, V>(b_, nb, theta, k > 0);
           ok = record_solve(r, theta, t);
           if (!ok || V != kViscoNnLaminar || k >= imp_.settings().picard || (k > 0 && r.iterations == 0)) break;
           const StateArrays<Real> a = b_.arrays();

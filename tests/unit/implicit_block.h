@@ -14,7 +14,7 @@ namespace fsph::test {
 struct ViscousBlock : ParticleBlock {
   std::vector<double> visc;
   std::vector<std::uint16_t> mk;
-  std::vector<Vec3<double>> kv[8];  // rhs r p q z cd cr av
+  std::vector<Vec3<double>> kv[9];  // rhs x r p q z cd cr av
   std::vector<double> dinv;
   double dp = 0.01, h = 0;
   WendlandKernel<double> k{};
@@ -70,8 +70,8 @@ struct ViscousBlock : ParticleBlock {
     return a;
   }
   KrylovArrays<double> krylov() {
-    return {kv[0].data(), kv[1].data(), kv[2].data(), kv[3].data(), dinv.data(),
-            kv[4].data(), kv[5].data(), kv[6].data(), kv[7].data()};
+    return {kv[0].data(), kv[1].data(), kv[2].data(), kv[3].data(), kv[4].data(), dinv.data(),
+            kv[5].data(), kv[6].data(), kv[7].data(), kv[8].data()};
   }
   template <class F> void for_each(unsigned n, const F& f) {
     for (unsigned i = 0; i < n; ++i) f(i);
