@@ -148,6 +148,7 @@ template <class Real, class Kernel, int Visco> struct ImplicitResidualBody {  //
       kv.r[i] = KVec{0, 0, 0};
       return;
     }
+    // x as a const field, as the apply's input: the same read-only loads (a mutable pointer changed the SASS).
     const KVec mx = implicit_matrix_apply<Real, Kernel, Visco>(i, a.view(), static_cast<const KVec*>(kv.x), nb.grid,
                                                                nb.cell_begin, nb.cell_end, nb.p, nb.k, theta);
     kv.r[i] = vcast<KrylovReal>(kv.rhs[i]) - mx;

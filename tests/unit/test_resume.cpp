@@ -21,6 +21,7 @@
 #include "solver/resume.h"
 #include "solver/sim_setup.h"
 #include "case_test_helpers.h"
+#include "snapshot_gap.h"
 
 using namespace fsph;
 using fsph::test::replace_once;
@@ -60,26 +61,6 @@ struct Pair {
     b = run(s, resumed, &rp);
   }
 };
-
-// Largest |x_a - x_b| over the particles and components of `field`, matched by particle id (the engines
-// sort by cell, so two runs' orders differ), and the largest |x_a|.
-struct Gap {
-  double diff = 0, scale = 0;
-};
-Gap gap_by_id(const Snapshot& a, const Snapshot& b, const std::string& field) {
-  const SnapshotField &fa = *a.find(field), &fb = *b.find(field), &ia = *a.find("idp"), &ib = *b.find("idp");
-  std::map<double, std::size_t> at;
-  for (std::size_t j = 0; j < b.np; ++j) at[ib.get(j)] = j;
-  Gap g;
-  for (std::size_t i = 0; i < a.np; ++i) {
-    const std::size_t j = at.at(ia.get(i));
-    for (int k = 0; k < fa.ncomp; ++k) {
-      g.scale = std::fmax(g.scale, std::fabs(fa.get(i, k)));
-      g.diff = std::fmax(g.diff, std::fabs(fa.get(i, k) - fb.get(j, k)));
-    }
-  }
-  return g;
-}
 
 void expect_same_files(const Pair& p, int from) {
   ASSERT_TRUE(p.a.ok) << p.a.status;
@@ -143,7 +124,7 @@ TEST(Resume, ImplicitViscosityGoesOnWithinItsSolverTolerance) {
   ASSERT_TRUE(p.a.ok && p.b.ok) << p.a.status << " / " << p.b.status;
   const Snapshot a = read_snapshot(snapshot_path(p.whole, 4)), b = read_snapshot(snapshot_path(p.resumed, 4));
   ASSERT_EQ(a.np, b.np);
-  const Gap g = gap_by_id(a, b, "vel");
+  const test::Gap g = test::gap_by_id(a, b, "vel");
   const double dv = g.diff, vmax = g.scale;
   EXPECT_GT(dv, 0.0);  // not bitwise: else this test should be the byte-for-byte one
   EXPECT_LT(dv, 10 * tol * vmax) << "max |dv| " << dv << " m/s against vmax " << vmax << " m/s";
@@ -167,7 +148,7 @@ TEST(Resume, VerletRestartsWithinTheLeapfrogsStepError) {
   ASSERT_EQ(a.np, b.np);
   ASSERT_EQ(a.np, c.np);
   EXPECT_NEAR(a.time, b.time, 1e-3);  // each at the first step past 0.12 s
-  const double resumed = gap_by_id(a, b, "pos").diff, scheme = gap_by_id(a, c, "pos").diff;
+  const double resumed = test::gap_by_id(a, b, "pos").diff, scheme = test::gap_by_id(a, c, "pos").diff;
   EXPECT_GT(scheme, 0.0);
   EXPECT_LE(resumed, 0.02 * scheme) << "resumed " << resumed << " m against the scheme's " << scheme << " m";
   std::printf("Verlet: resumed run %.3g m from the whole run's positions, VerletSteps 41 %.3g m\n", resumed, scheme);

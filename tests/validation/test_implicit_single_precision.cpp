@@ -7,9 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 
+#include "../unit/snapshot_gap.h"
 #include "run_case.h"
 
 using namespace fsph;
@@ -72,22 +72,6 @@ RunOverrides steps(long long n) {
   ov.tout = 1e9;
   return ov;
 }
-
-// Largest |a - b| over particles (matched by id) of field `name`, all components, and the largest |b|.
-std::pair<double, double> max_diff(const Snapshot& a, const Snapshot& b, const char* name) {
-  const auto *fa = a.find(name), *fb = b.find(name), *ia = a.find("idp"), *ib = b.find("idp");
-  std::map<double, std::size_t> at;
-  for (std::size_t i = 0; i < b.np; ++i) at[ib->get(i)] = i;
-  double d = 0, m = 0;
-  for (std::size_t i = 0; i < a.np; ++i) {
-    const std::size_t j = at.at(ia->get(i));
-    for (int c = 0; c < fa->ncomp; ++c) {
-      d = std::max(d, std::abs(fa->get(i, c) - fb->get(j, c)));
-      m = std::max(m, std::abs(fb->get(j, c)));
-    }
-  }
-  return {d, m};
-}
 }  // namespace
 
 // Once the solves are tight, the neighbour traversal (cell reach 3 against the CPU's 2, as the GPU scans)
@@ -111,10 +95,10 @@ TEST(Validation, ImplicitSinglePrecisionIndependentOfCellReachAtTightTolerance) 
   ASSERT_EQ(run_json("implicit_reach_s2")["cell_reach"], 2);
   ASSERT_EQ(run_json("implicit_reach_s3")["cell_reach"], 3);  // no smaller reach taken in its place
   const double dp = d.setup.dp;
-  const auto [pos_sd, p0] = max_diff(s2.snaps.back(), d.snaps.back(), "pos");
-  const auto [pos_r, p1] = max_diff(s3.snaps.back(), s2.snaps.back(), "pos");
-  const auto [vel_sd, vmax] = max_diff(s2.snaps.back(), d.snaps.back(), "vel");
-  const auto [vel_r, v1] = max_diff(s3.snaps.back(), s2.snaps.back(), "vel");
+  const Snapshot &sd = d.snaps.back(), &ss2 = s2.snaps.back(), &ss3 = s3.snaps.back();
+  const double pos_sd = test::gap_by_id(sd, ss2, "pos").diff, pos_r = test::gap_by_id(ss3, ss2, "pos").diff;
+  const test::Gap vel = test::gap_by_id(sd, ss2, "vel");
+  const double vel_sd = vel.diff, vmax = vel.scale, vel_r = test::gap_by_id(ss3, ss2, "vel").diff;
   std::printf("single vs double: %.3g dp, %.3g vmax; reach 3 vs 2 (single): %.3g dp, %.3g vmax\n", pos_sd / dp,
               vel_sd / vmax, pos_r / dp, vel_r / vmax);
   EXPECT_GT(pos_sd, 0.0);
